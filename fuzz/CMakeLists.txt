@@ -21,3 +21,5 @@ foreach(source IN LISTS fuzz_targets)
 endforeach()
 # The session parser lives in app/engine (duet_session, no JACK).
 target_link_libraries(fuzz_session PRIVATE duet_session)
+# The NSM client (app/nsm, liblo).
+target_link_libraries(fuzz_nsm PRIVATE duet_nsm)
