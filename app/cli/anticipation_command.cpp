@@ -10,6 +10,7 @@
 #include "model/evaluation.hpp"
 #include "model/lstm_chord_model.hpp"
 #include "model/template_chord_model.hpp"
+#include "paths/paths.hpp"
 #include "pop909_args.hpp"
 
 #include <array>
@@ -379,7 +380,7 @@ nlohmann::ordered_json sweep_json(const Sweep& sweep) {
 }
 
 std::filesystem::path shipped_model() {
-    return std::filesystem::path(DUET_SOURCE_DIR) / "resources/models/chord-lstm.duetlstm";
+    return paths::resource_path("models/chord-lstm.duetlstm");
 }
 
 /// The command line as the report shows it: the data set's folder as "$DUET_POP909_DIR" when it

@@ -10,6 +10,7 @@
 #include "model/lstm_chord_model.hpp"
 #include "music/chord.hpp"
 #include "music/tokenizer.hpp"
+#include "paths/paths.hpp"
 #include "score/melody_file.hpp"
 #include "synth/offline_render.hpp"
 #include "synth/soundfont.hpp"
@@ -74,7 +75,7 @@ using score::Melody;
 std::filesystem::path default_model_file() {
     if (const char* env = std::getenv("DUET_MODEL"); env && *env)
         return env;
-    return std::filesystem::path(DUET_SOURCE_DIR) / "resources/models/chord-lstm.duetlstm";
+    return paths::resource_path("models/chord-lstm.duetlstm");
 }
 
 accompany::Settings settings_from(const Args& args, double melody_bpm) {

@@ -2,6 +2,7 @@
 // trajectories (CSV), key contact against the intended times, and (built with the GUI) PNG plots.
 #include "args.hpp"
 #include "command.hpp"
+#include "paths/paths.hpp"
 #include "plot_files.hpp"
 #include "robot/keyboard.hpp"
 #include "robot/keyboard_file.hpp"
@@ -155,9 +156,9 @@ int robot_plan(std::span<char* const> argv) {
     settings.horizon = static_cast<int>(args.number_or("--horizon", 10, 1, 50));
 
     const robot::TakeCues take = robot::read_take_cues(take_path);
-    const std::filesystem::path urdf =
-        args.value("--urdf") ? std::filesystem::path(*args.value("--urdf"))
-                             : std::filesystem::path(DUET_SOURCE_DIR) / "resources/robot/ur5.urdf";
+    const std::filesystem::path urdf = args.value("--urdf")
+                                           ? std::filesystem::path(*args.value("--urdf"))
+                                           : paths::resource_path("robot/ur5.urdf");
     const robot::RobotModel model = robot::RobotModel::from_file(urdf);
     robot::KeyboardCalibration calibration;
     if (args.value("--keyboard"))

@@ -2,5 +2,5 @@
 add_executable(duet-ursim main.cpp ../cli/args.cpp)
 target_include_directories(duet-ursim PRIVATE ../cli)
 target_link_libraries(duet-ursim PRIVATE duet_core duet_warnings)
-target_compile_definitions(duet-ursim PRIVATE DUET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(duet-ursim PRIVATE duet_paths)
 set_target_properties(duet-ursim PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin")

@@ -3,6 +3,7 @@
 // answers the dashboard server's commands on 29999.
 // Flags inject the faults Duet must survive.
 #include "args.hpp"
+#include "paths/paths.hpp"
 #include "robot/keyboard.hpp"
 #include "robot/keyboard_file.hpp"
 #include "robot/kinematics.hpp"
@@ -81,9 +82,9 @@ int run(int argc, char** argv) {
     const std::uint64_t stall_at = cycles("--stall-at", 250);
     const auto stall = std::chrono::milliseconds(cycles("--stall-ms", 0));
 
-    const std::filesystem::path urdf =
-        args.value("--urdf") ? std::filesystem::path(*args.value("--urdf"))
-                             : std::filesystem::path(DUET_SOURCE_DIR) / "resources/robot/ur5.urdf";
+    const std::filesystem::path urdf = args.value("--urdf")
+                                           ? std::filesystem::path(*args.value("--urdf"))
+                                           : paths::resource_path("robot/ur5.urdf");
     const robot::RobotModel model = robot::RobotModel::from_file(urdf);
     robot::KeyboardCalibration calibration;
     if (args.value("--keyboard"))
