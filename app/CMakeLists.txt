@@ -1,14 +1,17 @@
-# Executables and the host engine: duet-cli (offline tools), duet-ursim (the controller emulator);
-# duet later.
+# Executables and the host engine: duet (the rehearsal application, with its window when the GUI
+# is built), duet-cli (offline tools), duet-ursim (the controller emulator).
+add_subdirectory(paths)
 add_subdirectory(synth)
 add_subdirectory(jack)
 add_subdirectory(host)
 add_subdirectory(engine)
+add_subdirectory(nsm)
 add_subdirectory(cli)
 add_subdirectory(ursim)
 if(DUET_BUILD_GUI)
     add_subdirectory(window)
 endif()
+add_subdirectory(duet)
 if(DUET_BUILD_TRAINING)
     add_subdirectory(train)
 endif()

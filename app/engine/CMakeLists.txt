@@ -1,6 +1,6 @@
 # duet_engine: the rehearsal engine under the `duet` application (no Qt here): the JACK server it
 # starts or joins, the built-in synth client, sessions, the rehearsal that opens them over
-# duet_host, takes, and the headless mode. duet_session is the session file alone (JSON, no
+# duet_host, takes, the transport, and the headless mode. duet_session is the session file alone (JSON, no
 # JACK), so the fuzz target can link it without the engine.
 find_package(nlohmann_json 3 REQUIRED)
 
@@ -9,13 +9,10 @@ target_include_directories(duet_session PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/..")
 target_link_libraries(duet_session PRIVATE nlohmann_json::nlohmann_json duet_warnings)
 
 add_library(duet_engine STATIC server.cpp synth_client.cpp rehearsal.cpp take.cpp demo.cpp
-            supervisor.cpp)
+            supervisor.cpp transport.cpp)
 target_include_directories(duet_engine PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/.."
                            PRIVATE "${PROJECT_SOURCE_DIR}/plugins")
 target_link_libraries(duet_engine PUBLIC duet_session duet_host duet_synth duet_jack duet_core
                       PRIVATE nlohmann_json::nlohmann_json duet_warnings)
-target_compile_definitions(duet_engine PRIVATE DUET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(duet_engine PRIVATE duet_paths)
 
-add_executable(duet main.cpp)
-target_link_libraries(duet PRIVATE duet_engine duet_warnings)
-set_target_properties(duet PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin")

@@ -2,6 +2,7 @@
 
 #include "accompanist.lv2/accompanist_uris.hpp"
 #include "meter.lv2/meter_uris.hpp"
+#include "paths/paths.hpp"
 #include "robot.lv2/robot_uris.hpp"
 #include "score/melody_file.hpp"
 
@@ -14,9 +15,7 @@
 namespace duet::engine {
 
 std::filesystem::path default_demo_melody() {
-    if (const char* dir = std::getenv("DUET_RESOURCES"); dir && *dir)
-        return std::filesystem::path(dir) / "melodies/ode_to_joy.mid";
-    return std::filesystem::path(DUET_SOURCE_DIR) / "resources/melodies/ode_to_joy.mid";
+    return paths::resource_path("melodies/ode_to_joy.mid");
 }
 
 Session demo_session(const std::filesystem::path& melody, const std::string& suffix) {
@@ -43,12 +42,25 @@ Session demo_session(const std::filesystem::path& melody, const std::string& suf
     return s;
 }
 
+Session new_session(const std::string& suffix) {
+    Session s;
+    s.plugins.push_back({plugins::accompanist::uris::plugin, "Duet Accompanist" + suffix, {}, {}});
+    s.plugins.push_back({plugins::robot::uris::plugin, "Duet Robot" + suffix, {}, {}});
+    s.plugins.push_back({plugins::meter::uris::plugin, "Duet Meter" + suffix, {}, {}});
+    s.player.enabled = false;
+    s.player.client_name = "Duet Player" + suffix;
+    s.synth.client_name = "Duet Synth" + suffix;
+    s.robot.mode = "simulation";
+    s.keyboard.auto_connect = true;
+    return s;
+}
+
 PlayResult play_headless(Rehearsal& rehearsal, const PlayOptions& options,
                          const volatile bool* stop) {
     using clock = std::chrono::steady_clock;
     PlayResult result;
     std::unique_ptr<TakeRecorder> recorder;
-    if (!options.take_dir.empty() && rehearsal.player() && rehearsal.accompanist()) {
+    if (!options.take_dir.empty() && rehearsal.accompanist()) {
         recorder = std::make_unique<TakeRecorder>(rehearsal);
         // The graph changes asynchronously: start once the recorders are patched in.
         const auto until = clock::now() + std::chrono::seconds(10);
@@ -58,6 +70,8 @@ PlayResult play_headless(Rehearsal& rehearsal, const PlayOptions& options,
     jack_nframes_t start = 0;
     if (rehearsal.player())
         start = rehearsal.start_player(0.5);
+    else if (recorder)
+        start = recorder->now(); // a live take: from now
     const auto began = clock::now();
     const double bar = 60.0 / rehearsal.melody_bpm() * rehearsal.beats_per_bar();
     std::optional<clock::time_point> finished_at;

@@ -18,12 +18,18 @@ std::filesystem::path default_demo_melody();
 /// `suffix` is appended to every client name (tests run several servers at once).
 Session demo_session(const std::filesystem::path& melody, const std::string& suffix = {});
 
+/// A new session, for a pianist at a keyboard: the accompanist, the robot in simulation and the
+/// meter, the synth sounding the chords, and the first hardware MIDI input connected to the
+/// accompanist and the meter; no player. Its tempo prior is the accompanist's default.
+Session new_session(const std::string& suffix = {});
+
 /// How long to play a rehearsal headless.
 struct PlayOptions {
     /// Stop after this many seconds; 0: when the player has finished and the last chord has
     /// sounded (two bars after the melody's end), or never without a player.
     double seconds = 0.0;
-    /// Record the take (player and chords) and write it here; empty: no take.
+    /// Record the take (what feeds the accompanist, and its chords) and write it here; empty: no
+    /// take. Without a player the take starts when the run does.
     std::filesystem::path take_dir;
 };
 

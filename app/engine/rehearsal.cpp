@@ -4,6 +4,7 @@
 #include "accompany/humanize.hpp"
 #include "accompany/offline.hpp"
 #include "meter.lv2/meter_uris.hpp"
+#include "paths/paths.hpp"
 #include "robot.lv2/robot_uris.hpp"
 #include "score/melody_file.hpp"
 #include "synth/soundfont.hpp"
@@ -85,7 +86,9 @@ Rehearsal::Rehearsal(const Session& session, RehearsalOptions options)
     }
 
     server_ = std::make_unique<Server>(options_.server, options_.say);
-    world_ = std::make_unique<host::World>(options_.lv2_path);
+    world_ =
+        std::make_unique<host::World>(options_.lv2_path ? options_.lv2_path : paths::lv2_path());
+    say("lv2: plugins from " + world_->search_path());
     observer_ = std::make_unique<jack::Client>("Duet" + options_.helper_suffix, server_name());
     ignored_.insert(observer_->name());
     open_plugins();
@@ -200,6 +203,8 @@ void Rehearsal::connect_all() {
             try_connect(port, acc_instance->jack_port_name(acc::symbols::melody_in));
             say("keyboard: " + port + " -> " +
                 acc_instance->jack_port_name(acc::symbols::melody_in));
+            if (met_instance) // the meter hears the human as the accompanist does
+                try_connect(port, met_instance->jack_port_name(met::symbols::human_in));
         }
     }
     for (const Connection& c : session_.connections)

@@ -22,7 +22,9 @@ namespace duet::engine {
 /// How to open a session.
 struct RehearsalOptions {
     ServerOptions server;
-    std::optional<std::string> lv2_path; ///< empty: $LV2_PATH or lilv's default path
+    /// The LV2 search path; empty: duet::paths::lv2_path() (the program's own bundles first, or
+    /// $LV2_PATH when set, or lilv's default path).
+    std::optional<std::string> lv2_path;
     /// The folder relative paths in the session (the melody, the soundfont) are taken from.
     std::filesystem::path base_dir;
     /// Also make the default connections between the session's parts (see Rehearsal).
@@ -43,7 +45,8 @@ struct RehearsalOptions {
 ///   accompanist:chords_out → synth:midi_in, meter:partner_in
 ///   accompanist:cue_out → robot:cue_in
 ///   synth:out_L/out_R → the first two playback ports (synth.connect_to_playback)
-///   first hardware MIDI capture port → accompanist:melody_in (keyboard.auto_connect)
+///   first hardware MIDI capture port → accompanist:melody_in, meter:human_in
+///     (keyboard.auto_connect)
 /// (the accompanist, robot and meter being the first plugins of those URIs). A connection whose
 /// ports do not exist (a keyboard that is not plugged in) is reported through `say` and skipped;
 /// anything else that fails (a plugin that is not installed, a state that does not apply, a
@@ -99,6 +102,8 @@ public:
     void ignore_client(const std::string& client_name) { ignored_.insert(client_name); }
     const std::string& helper_suffix() const { return options_.helper_suffix; }
     const std::string& server_name() const { return options_.server.name; }
+    /// The server's sample rate.
+    jack_nframes_t sample_rate() const { return observer_->sample_rate(); }
 
     /// False once the server has shut down or dropped any of the session's clients;
     /// server_problem() then says why.

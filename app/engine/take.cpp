@@ -7,6 +7,7 @@
 #include "midi/midi_file.hpp"
 #include "synth/offline_render.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <fstream>
@@ -19,10 +20,10 @@ namespace {
 
 using json = nlohmann::ordered_json;
 
-jack::MidiPlayer& player_of(Rehearsal& rehearsal) {
-    if (!rehearsal.player() || !rehearsal.accompanist())
-        throw std::logic_error("a take needs the session's player and an accompanist");
-    return *rehearsal.player();
+host::PluginInstance& accompanist_of(Rehearsal& rehearsal) {
+    if (!rehearsal.accompanist())
+        throw std::logic_error("a take needs the session's accompanist");
+    return *rehearsal.accompanist();
 }
 
 /// Events at absolute frames as notes in seconds from `start` (frames wrap at 2^32).
@@ -58,42 +59,98 @@ TakeRecorder::TakeRecorder(Rehearsal& rehearsal)
     : rehearsal_(rehearsal),
       melody_(1 << 16, "Duet Take Melody" + rehearsal.helper_suffix(), rehearsal.server_name()),
       chords_(1 << 16, "Duet Take Chords" + rehearsal.helper_suffix(), rehearsal.server_name()) {
-    melody_source_ = player_of(rehearsal).port_name();
-    chords_source_ =
-        rehearsal.accompanist()->jack_port_name(plugins::accompanist::symbols::chords_out);
+    host::PluginInstance& accompanist = accompanist_of(rehearsal);
+    melody_in_ = accompanist.jack_port_name(plugins::accompanist::symbols::melody_in);
+    chords_source_ = accompanist.jack_port_name(plugins::accompanist::symbols::chords_out);
     rehearsal.ignore_client(melody_.client().name());
     rehearsal.ignore_client(chords_.client().name());
-    melody_.client().connect(melody_source_, melody_.port_name());
     chords_.client().connect(chords_source_, chords_.port_name());
+    follow_sources();
 }
 
 TakeRecorder::~TakeRecorder() = default;
 
+void TakeRecorder::follow_sources() {
+    if (!melody_.client().alive())
+        return;
+    std::vector<std::string> now = melody_.client().connections_of(melody_in_);
+    std::sort(now.begin(), now.end());
+    if (now == melody_sources_)
+        return;
+    for (const std::string& gone : melody_sources_)
+        if (!std::binary_search(now.begin(), now.end(), gone))
+            melody_.client().disconnect(gone, melody_.port_name());
+    for (const std::string& source : now)
+        melody_.client().connect(source, melody_.port_name());
+    melody_sources_ = std::move(now);
+}
+
 bool TakeRecorder::connected() const {
     auto& self = const_cast<TakeRecorder&>(*this);
-    return self.melody_.client().connected(melody_source_, self.melody_.port_name()) &&
-           self.chords_.client().connected(chords_source_, self.chords_.port_name());
+    if (!self.chords_.client().connected(chords_source_, self.chords_.port_name()))
+        return false;
+    for (const std::string& source : melody_sources_)
+        if (!self.melody_.client().connected(source, self.melody_.port_name()))
+            return false;
+    return true;
 }
 
 void TakeRecorder::poll() {
+    try {
+        follow_sources();
+    } catch (const jack::JackError&) {
+        // A source that vanished between the query and the connection: followed next time.
+    }
     for (const auto& e : melody_.drain())
         melody_events_.push_back(e);
     for (const auto& e : chords_.drain())
         chord_events_.push_back(e);
 }
 
-RecordedTake TakeRecorder::take(jack_nframes_t start) {
+void TakeRecorder::clear() {
     poll();
+    melody_events_.clear();
+    chord_events_.clear();
+}
+
+void TakeRecorder::notes(jack_nframes_t start, std::vector<midi::Note>& human,
+                         std::vector<midi::Note>& partner) {
+    poll();
+    const double rate = melody_.client().sample_rate();
+    human = notes_from(melody_events_, start, rate);
+    partner = notes_from(chord_events_, start, rate);
+}
+
+void TakeRecorder::forget_before(jack_nframes_t frame) {
+    poll();
+    // Frame times wrap at 2^32: "before" is a negative signed distance.
+    const auto earlier = [frame](const jack::MidiEvent& e) {
+        return static_cast<std::int32_t>(e.frame - frame) < 0;
+    };
+    for (auto* events : {&melody_events_, &chord_events_})
+        events->erase(std::remove_if(events->begin(), events->end(), earlier), events->end());
+}
+
+RecordedTake TakeRecorder::take(jack_nframes_t start) {
     RecordedTake take;
     take.sample_rate = melody_.client().sample_rate();
-    take.melody = notes_from(melody_events_, start, take.sample_rate);
-    take.chords = notes_from(chord_events_, start, take.sample_rate);
+    notes(start, take.melody, take.chords);
     if (const host::PluginInstance* meter = rehearsal_.meter())
         take.meter = Rehearsal::outputs(*meter);
-    take.accompanist = Rehearsal::outputs(*rehearsal_.accompanist());
-    take.bpm = rehearsal_.melody_bpm();
-    take.beats_per_bar = rehearsal_.beats_per_bar();
-    take.melody_source = rehearsal_.melody_path().string();
+    take.accompanist = Rehearsal::outputs(accompanist_of(rehearsal_));
+    if (rehearsal_.player()) {
+        take.bpm = rehearsal_.melody_bpm();
+        take.beats_per_bar = rehearsal_.beats_per_bar();
+        take.melody_source = rehearsal_.melody_path().string();
+    } else {
+        // A live take: the grid is the accompanist's tempo prior and meter.
+        const host::PluginInstance& acc = accompanist_of(rehearsal_);
+        take.bpm = acc.control(plugins::accompanist::symbols::tempo);
+        take.beats_per_bar = static_cast<int>(
+            std::lround(acc.control(plugins::accompanist::symbols::beats_per_bar)));
+        for (const std::string& source : melody_sources_)
+            take.melody_source += (take.melody_source.empty() ? "" : ", ") + source;
+    }
     if (const SynthClient* synth = rehearsal_.synth())
         take.soundfont = synth->soundfont();
     take.events_lost =
@@ -158,7 +215,8 @@ TakeFiles write_take(const RecordedTake& take, const std::filesystem::path& dir)
     const json document = {
         {"source", take.melody_source},
         {"sample_rate", take.sample_rate},
-        {"times", "seconds from the player's start"},
+        {"times", "seconds from the take's start (the player's start frame, or when recording "
+                  "began)"},
         {"melody_notes", take.melody.size()},
         {"chord_notes", take.chords.size()},
         {"events_lost", take.events_lost},

@@ -27,32 +27,53 @@ struct RecordedTake {
     std::size_t events_lost = 0;     ///< recorder overflows and rejected events
 };
 
-/// Records a take of a rehearsal: MidiRecorders on the player's output (the human) and the
-/// accompanist's chords_out (the partner), opened as helper clients that capture() leaves out.
+/// Records a take of a rehearsal: two MidiRecorders, opened as helper clients that capture()
+/// leaves out. The human's is connected to whatever feeds the accompanist's melody_in (the
+/// built-in player, a keyboard, both) and follows that as it is repatched (poll()); the
+/// partner's to the accompanist's chords_out.
 class TakeRecorder {
 public:
     /// Opens the recorders and connects them; throws std::logic_error when the rehearsal has no
-    /// player or no accompanist, jack::JackError when JACK refuses.
+    /// accompanist, jack::JackError when JACK refuses.
     explicit TakeRecorder(Rehearsal& rehearsal);
     ~TakeRecorder();
     TakeRecorder(const TakeRecorder&) = delete;
     TakeRecorder& operator=(const TakeRecorder&) = delete;
 
-    /// Whether both recorders' inputs are connected in the server's graph.
+    /// Whether the server's graph has both recorders connected as they should be (every source
+    /// of melody_in to the human's, chords_out to the partner's).
     bool connected() const;
-    /// Drains what was recorded since the last call (keeps it), for a caller that polls.
+    /// Follows the sources of melody_in and drains what was recorded since the last call (keeps
+    /// it), for a caller that polls.
     void poll();
+    /// Forgets what was recorded so far (a new take).
+    void clear();
     /// Chord MIDI events recorded so far (note-ons and note-offs).
     std::size_t chord_events() const { return chord_events_.size(); }
+    /// The ports the human's recorder listens to, as last followed.
+    const std::vector<std::string>& melody_sources() const { return melody_sources_; }
 
-    /// The take so far, timed from `start` (the player's start frame).
+    /// The take so far, timed from `start` (a frame time: the player's start frame, or when the
+    /// recording began).
     RecordedTake take(jack_nframes_t start);
+    /// Both voices recorded so far as notes in seconds from `start` (a note still sounding has
+    /// off == on), without the rest of take().
+    void notes(jack_nframes_t start, std::vector<midi::Note>& human,
+               std::vector<midi::Note>& partner);
+    /// Forgets the events recorded before frame time `frame`.
+    void forget_before(jack_nframes_t frame);
+    /// The current frame time, to start a take from, and the server's sample rate.
+    jack_nframes_t now() { return chords_.client().frame_time(); }
+    double sample_rate() { return chords_.client().sample_rate(); }
 
 private:
+    void follow_sources();
+
     Rehearsal& rehearsal_;
     jack::MidiRecorder melody_;
     jack::MidiRecorder chords_;
-    std::string melody_source_, chords_source_;
+    std::string melody_in_, chords_source_;
+    std::vector<std::string> melody_sources_;
     std::vector<jack::MidiEvent> melody_events_, chord_events_;
 };
 

@@ -71,15 +71,15 @@ int PluginLog::vprintf(LV2_URID type, const char* format, va_list args) noexcept
         return length;
     }
     try {
-        emit(type, std::string_view(message.data() + sizeof(LV2_URID), text_length));
+        deliver(type, std::string_view(message.data() + sizeof(LV2_URID), text_length));
     } catch (...) {
         // A sink that fails must not take the plugin down with it.
     }
     return length;
 }
 
-void PluginLog::emit(LV2_URID type, std::string_view text) {
-    const std::lock_guard lock(emit_mutex_);
+void PluginLog::deliver(LV2_URID type, std::string_view text) {
+    const std::lock_guard lock(deliver_mutex_);
     sink_(plugin_name_, level(type), text);
 }
 
@@ -94,8 +94,8 @@ void PluginLog::flush() {
             continue;
         LV2_URID type = 0;
         std::memcpy(&type, message.data(), sizeof type);
-        emit(type, std::string_view(message.data() + sizeof type,
-                                    static_cast<std::size_t>(size) - sizeof type));
+        deliver(type, std::string_view(message.data() + sizeof type,
+                                       static_cast<std::size_t>(size) - sizeof type));
     }
 }
 

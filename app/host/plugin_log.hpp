@@ -60,7 +60,7 @@ private:
     static int log_vprintf(LV2_Log_Handle handle, LV2_URID type, const char* format, va_list args);
     int vprintf(LV2_URID type, const char* format, va_list args) noexcept;
     std::string_view level(LV2_URID type) const noexcept;
-    void emit(LV2_URID type, std::string_view text);
+    void deliver(LV2_URID type, std::string_view text);
 
     std::string plugin_name_;
     LogSink sink_;
@@ -68,7 +68,7 @@ private:
     LV2_Log_Log log_{};
     ByteRing ring_{16384}; ///< audio thread → flush(): the type's URID, then the text
     std::atomic<std::size_t> dropped_{0};
-    std::mutex emit_mutex_; ///< one message at a time into the sink (non-real-time threads)
+    std::mutex deliver_mutex_; ///< one message at a time into the sink (non-real-time threads)
 };
 
 } // namespace duet::host

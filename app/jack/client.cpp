@@ -184,4 +184,28 @@ bool Client::connected(const std::string& source, const std::string& destination
     return port != nullptr && jack_port_connected_to(port, destination.c_str()) != 0;
 }
 
+void Client::disconnect(const std::string& source, const std::string& destination) {
+    require_alive("disconnect ports");
+    if (!connected(source, destination))
+        return;
+    const int result = jack_disconnect(client_, source.c_str(), destination.c_str());
+    if (result != 0)
+        throw JackError("cannot disconnect '" + source + "' from '" + destination + "' through " +
+                        describe() + " (error " + std::to_string(result) + ")");
+}
+
+std::vector<std::string> Client::connections_of(const std::string& port) const {
+    require_alive("query connections");
+    std::vector<std::string> names;
+    const jack_port_t* p = jack_port_by_name(client_, port.c_str());
+    if (p == nullptr)
+        return names;
+    const char** others = jack_port_get_all_connections(client_, p);
+    for (const char** o = others; o != nullptr && *o != nullptr; ++o)
+        names.emplace_back(*o);
+    if (others != nullptr)
+        jack_free(others);
+    return names;
+}
+
 } // namespace duet::jack

@@ -6,6 +6,7 @@
 #include <atomic>
 #include <cstddef>
 #include <string>
+#include <vector>
 
 #include <jack/jack.h>
 
@@ -83,6 +84,11 @@ public:
     void connect(const std::string& source, const std::string& destination);
     /// Whether the server's graph has `source` connected to `destination` (full names).
     bool connected(const std::string& source, const std::string& destination) const;
+    /// Disconnects `source` from `destination`; nothing when they are not connected or a port is
+    /// gone. Throws JackError when the server refuses.
+    void disconnect(const std::string& source, const std::string& destination);
+    /// The full names of the ports connected to `port` (empty when it has none or is unknown).
+    std::vector<std::string> connections_of(const std::string& port) const;
 
     /// How many xruns the server has reported since this client opened. In a period with an
     /// xrun, clients may run late and see the next period's frame time.

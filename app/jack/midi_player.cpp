@@ -42,11 +42,15 @@ MidiPlayer::~MidiPlayer() {
 }
 
 void MidiPlayer::start_at(jack_nframes_t frame) {
-    request({false, frame});
+    request({StartRequest::Kind::at_frame, frame});
 }
 
 void MidiPlayer::start_next_period() {
-    request({true, 0});
+    request({StartRequest::Kind::next_period, 0});
+}
+
+void MidiPlayer::stop() {
+    request({StartRequest::Kind::stop, 0});
 }
 
 void MidiPlayer::request(StartRequest start) {
@@ -71,12 +75,21 @@ void MidiPlayer::process(jack_nframes_t frames) noexcept {
     jack_midi_clear_buffer(buffer);
     const jack_nframes_t period_start = jack_last_frame_time(client_.handle());
 
-    while (const auto start = requests_.try_pop()) {
-        start_ = start->next_period ? period_start : start->frame;
+    while (const auto request = requests_.try_pop()) {
+        // A restart releases what the previous playback left sounding, as a stop does.
+        release_all(buffer);
+        if (request->kind == StartRequest::Kind::stop) {
+            if (playing_)
+                stopped_.store(true, std::memory_order_release);
+            playing_ = false;
+            continue;
+        }
+        start_ = request->kind == StartRequest::Kind::next_period ? period_start : request->frame;
         cursor_ = 0;
         playing_ = true;
         ++playbacks_;
         played_.store(0, std::memory_order_release);
+        stopped_.store(false, std::memory_order_release);
         published_start_.store(std::uint64_t{playbacks_} << 32 | start_, std::memory_order_release);
     }
     if (!playing_)
@@ -97,6 +110,8 @@ void MidiPlayer::process(jack_nframes_t frames) noexcept {
         const auto offset = static_cast<jack_nframes_t>(ahead < 0 ? 0 : ahead);
         if (jack_midi_event_write(buffer, offset, event.bytes.data(), event.size) != 0)
             ++dropped;
+        else
+            track(event);
         ++cursor_;
     }
     if (cursor_ == first)
@@ -108,6 +123,32 @@ void MidiPlayer::process(jack_nframes_t frames) noexcept {
     played_.store(cursor_, std::memory_order_release);
     if (cursor_ == events_.size())
         playing_ = false;
+}
+
+void MidiPlayer::track(const MidiEvent& event) noexcept {
+    if (event.size < 3)
+        return;
+    const std::uint8_t status = event.bytes[0] & 0xF0;
+    const std::size_t key = std::size_t(event.bytes[0] & 0x0F) * 128 + (event.bytes[1] & 0x7F);
+    if (status == 0x90 && event.bytes[2] != 0) {
+        if (sounding_[key] < 255)
+            ++sounding_[key];
+    } else if ((status == 0x80 || status == 0x90) && sounding_[key] > 0) {
+        --sounding_[key];
+    }
+}
+
+void MidiPlayer::release_all(void* buffer) noexcept {
+    for (std::size_t key = 0; key < sounding_.size(); ++key) {
+        if (sounding_[key] == 0)
+            continue;
+        // One note-off per note-on written (a key struck twice without release takes two).
+        const std::uint8_t off[3] = {static_cast<std::uint8_t>(0x80 | (key / 128)),
+                                     static_cast<std::uint8_t>(key % 128), 0};
+        for (; sounding_[key] > 0; --sounding_[key])
+            if (jack_midi_event_write(buffer, 0, off, sizeof off) != 0)
+                dropped_.fetch_add(1, std::memory_order_release);
+    }
 }
 
 } // namespace duet::jack

@@ -4,6 +4,7 @@
 #include "midi/midi_event.hpp"
 #include "rt/spsc_ring.hpp"
 
+#include <array>
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
@@ -46,6 +47,10 @@ public:
     /// process callback takes the request up (the one about to run, or the next); start_frame()
     /// then tells which frame that was.
     void start_next_period();
+    /// Stops the playback in the period whose process callback takes the request up: at its first
+    /// frame every note the player has sounded and not yet released gets its note-off, and nothing
+    /// more is played until the next start. Throws as start_at() does.
+    void stop();
 
     /// How many start requests the process thread has taken up; each begins a playback.
     std::uint32_t playbacks() const {
@@ -55,8 +60,12 @@ public:
     std::optional<jack_nframes_t> start_frame() const;
     /// Events handed to the port (or dropped) so far in the latest playback.
     std::size_t events_played() const { return played_.load(std::memory_order_acquire); }
-    /// Whether a playback has begun and every event of the latest one has been handled.
-    bool finished() const { return start_frame() && events_played() == events_.size(); }
+    /// Whether a playback has begun and has ended: every event of it handled, or stopped.
+    bool finished() const {
+        return start_frame() && (events_played() == events_.size() || stopped());
+    }
+    /// Whether the latest playback was stopped before its end.
+    bool stopped() const { return stopped_.load(std::memory_order_acquire); }
     /// Events written later than scheduled (at the first frame of a later period), all playbacks.
     std::size_t late_events() const { return late_.load(std::memory_order_acquire); }
     /// Events the port's buffer had no room for, all playbacks.
@@ -64,8 +73,8 @@ public:
 
 private:
     struct StartRequest {
-        bool next_period;
-        jack_nframes_t frame; // used when !next_period
+        enum class Kind : std::uint8_t { at_frame, next_period, stop } kind;
+        jack_nframes_t frame; // used for at_frame
     };
 
     void request(StartRequest start);
@@ -78,6 +87,10 @@ private:
     bool playing_ = false;
     jack_nframes_t start_ = 0;
     std::size_t cursor_ = 0;
+    /// Notes sounding, by channel and key (note-ons written minus note-offs), to release on stop.
+    std::array<std::uint8_t, 16 * 128> sounding_{};
+    void track(const MidiEvent& event) noexcept;
+    void release_all(void* buffer) noexcept;
 
     // Published by the process thread: the playback count in the high 32 bits, start_ in the low
     // ones (so a reader sees both from one playback), and counters.
@@ -86,6 +99,7 @@ private:
     std::atomic<std::size_t> played_{0};
     std::atomic<std::size_t> late_{0};
     std::atomic<std::size_t> dropped_{0};
+    std::atomic<bool> stopped_{false};
 
     Client client_;
     Port port_;

@@ -93,8 +93,17 @@ void Accompanist::deactivate() noexcept {
     engine_.panic();
 }
 
+void Accompanist::follow_reset() noexcept {
+    const auto* level = static_cast<const float*>(ports_[port_reset]);
+    const bool high = level != nullptr && *level > 0.5f;
+    if (high && !reset_high_)
+        engine_.panic();
+    reset_high_ = high;
+}
+
 void Accompanist::run(std::uint32_t frames) noexcept {
     apply_settings();
+    follow_reset();
     const ReadResult input =
         read_notes(static_cast<const LV2_Atom_Sequence*>(ports_[port_melody_in]), atom_sequence_,
                    midi_event_, frames, input_);

@@ -1,9 +1,9 @@
 #pragma once
 
 #include "accompany/engine.hpp"
+#include "common/midi_output.hpp"
 #include "controls.hpp"
 #include "midi/midi_event.hpp"
-#include "common/midi_output.hpp"
 #include "model/lstm_chord_model.hpp"
 #include "ports.hpp"
 #include "restored_setting.hpp"
@@ -58,6 +58,8 @@ private:
     void apply_settings() noexcept;
     void write_outputs() noexcept;
     void set_output(PortIndex port, float value) noexcept;
+    /// Ends the phrase on a rise of the reset trigger.
+    void follow_reset() noexcept;
 
     const LV2_URID atom_sequence_;
     const LV2_URID midi_event_;
@@ -76,6 +78,7 @@ private:
 
     std::array<midi::MidiEvent, accompany::Engine::max_events_per_period> input_{};
     std::uint64_t input_dropped_ = 0;
+    bool reset_high_ = false; ///< the reset trigger's level in the last period
     MidiOutput chords_out_;
     MidiOutput cue_out_;
 };

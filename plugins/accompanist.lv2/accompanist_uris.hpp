@@ -53,6 +53,7 @@ inline constexpr const char* chord = "chord";
 inline constexpr const char* next_chord = "next_chord";
 inline constexpr const char* ck = "ck";
 inline constexpr const char* lstm_loaded = "lstm_loaded";
+inline constexpr const char* reset = "reset";
 } // namespace symbols
 
 /// Values of the `model` control.

@@ -28,6 +28,7 @@ enum PortIndex : std::uint32_t {
     port_next_chord,      ///< control out: chord planned or guessed for the next bar, -1 none
     port_ck,              ///< control out: strokes (CK) of the current bar
     port_lstm_loaded,     ///< control out: toggle, whether the LSTM model loaded
+    port_reset,           ///< control in: trigger, a rise ends the phrase now
     port_count
 };
 

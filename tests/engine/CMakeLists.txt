@@ -8,7 +8,7 @@ target_link_libraries(duet_test_session PRIVATE duet_session duet_test_support d
 gtest_discover_tests(duet_test_session DISCOVERY_TIMEOUT 30 PROPERTIES LABELS "engine")
 
 add_executable(duet_test_engine_jack synth_client_test.cpp server_test.cpp rehearsal_test.cpp
-               headless_test.cpp supervisor_test.cpp)
+               headless_test.cpp supervisor_test.cpp transport_test.cpp)
 target_link_libraries(duet_test_engine_jack PRIVATE duet_engine duet_test_support duet_warnings
                       nlohmann_json::nlohmann_json
                       GTest::gtest_main)

@@ -177,11 +177,16 @@ TEST_F(RehearsalTest, AConnectionToAPortThatIsNotThereIsReportedAndSkipped) {
     auto o = options();
     o.say = [&](const std::string& line) { said.push_back(line); };
     Rehearsal rehearsal(session, o);
-    ASSERT_EQ(rehearsal.warnings().size(), 1u);
+    // Both of the keyboard's connections: to the accompanist and to the meter.
+    ASSERT_EQ(rehearsal.warnings().size(), 2u);
     EXPECT_EQ(rehearsal.warnings()[0].rfind(
                   "Keyboard:capture -> Duet Accompanist" + suffix + ":melody_in: ", 0),
               0u)
         << rehearsal.warnings()[0];
+    EXPECT_EQ(
+        rehearsal.warnings()[1].rfind("Keyboard:capture -> Duet Meter" + suffix + ":human_in: ", 0),
+        0u)
+        << rehearsal.warnings()[1];
 }
 
 TEST_F(RehearsalTest, AutoConnectPatchesTheFirstHardwareMidiInput) {
@@ -199,6 +204,8 @@ TEST_F(RehearsalTest, AutoConnectPatchesTheFirstHardwareMidiInput) {
     EXPECT_TRUE(eventually([&] {
         return observer.connected(capture.name(), "Duet Accompanist" + suffix + ":melody_in");
     }));
+    EXPECT_TRUE(eventually(
+        [&] { return observer.connected(capture.name(), "Duet Meter" + suffix + ":human_in"); }));
     EXPECT_TRUE(rehearsal.warnings().empty());
 }
 

@@ -1,11 +1,12 @@
 // End to end through a private jackd (dummy backend, 48 kHz, 256-frame periods): MidiPlayer plays a
 // timed sequence into MidiRecorder, which must see every event, in order, bytes intact, at exactly
 // the frame it was scheduled for.
-#include "support/eventually.hpp"
 #include "jack/midi_player.hpp"
 #include "jack/midi_recorder.hpp"
+#include "support/eventually.hpp"
 #include "support/jack_server.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <stdexcept>
 #include <vector>
@@ -207,6 +208,54 @@ TEST_F(MidiTiming, AStartAlreadyPastPlaysEveryDueEventAtOnceAndCountsItLate) {
         EXPECT_EQ(again.recorded[i].frame, period_start);
         EXPECT_EQ(again.recorded[i].bytes, sent[i].bytes);
     }
+}
+
+TEST(MidiPlayerStop, ReleasesEverySoundingNoteAtOnceAndPlaysNothingMore) {
+    // Twenty note-ons half a second apart (keys 40..59, channels 0..3), no note-offs; stopped
+    // after the third, the player must write one note-off for each note-on it wrote, all on the
+    // first frame of one period after the last note-on, and then nothing more.
+    test::JackServer server;
+    std::vector<MidiEvent> events;
+    for (std::uint32_t i = 0; i < 20; ++i)
+        events.push_back(
+            {i * 24000,
+             3,
+             {static_cast<std::uint8_t>(0x90 | (i % 4)), static_cast<std::uint8_t>(40 + i), 100}});
+    MidiPlayer player{events, server.client_name("player"), server.name()};
+    MidiRecorder recorder{256, server.client_name("recorder"), server.name()};
+    player.client().connect(player.port_name(), recorder.port_name());
+    ASSERT_TRUE(test::eventually(
+        [&] { return player.client().connected(player.port_name(), recorder.port_name()); }));
+    EXPECT_FALSE(player.stopped());
+    player.start_next_period();
+    ASSERT_TRUE(test::eventually([&] { return player.events_played() >= 3; }));
+    player.stop();
+    ASSERT_TRUE(test::eventually([&] { return player.stopped(); }));
+    EXPECT_TRUE(player.finished());
+    const std::size_t played = player.events_played();
+    ASSERT_LT(played, events.size()) << "the stop came after the end; the machine is too loaded";
+    // Past where the whole sequence would have ended, and a few periods more.
+    const jack_nframes_t end = *player.start_frame() + events.back().frame + 8 * server.period();
+    ASSERT_TRUE(test::eventually(
+        [&] { return static_cast<std::int32_t>(player.client().frame_time() - end) >= 0; }));
+    const std::vector<MidiEvent> recorded = recorder.drain();
+    ASSERT_EQ(recorded.size(), 2 * played);
+    for (std::size_t i = 0; i < played; ++i)
+        EXPECT_EQ(recorded[i].bytes, events[i].bytes) << "event " << i;
+    const jack_nframes_t released = recorded[played].frame;
+    EXPECT_GT(static_cast<std::int32_t>(released - recorded[played - 1].frame), 0);
+    EXPECT_EQ((released - *player.start_frame()) % server.period(), 0u)
+        << "the note-offs fall on a period's first frame";
+    std::vector<std::uint8_t> keys;
+    for (std::size_t i = played; i < recorded.size(); ++i) {
+        EXPECT_EQ(recorded[i].frame, released);
+        EXPECT_EQ(recorded[i].bytes[0] & 0xF0, 0x80);
+        EXPECT_EQ(recorded[i].bytes[0] & 0x0F, recorded[i].bytes[1] % 4) << "its note-on's channel";
+        keys.push_back(recorded[i].bytes[1]);
+    }
+    std::sort(keys.begin(), keys.end());
+    for (std::size_t i = 0; i < played; ++i)
+        EXPECT_EQ(keys[i], 40 + i);
 }
 
 TEST(MidiPlayer, RejectsUnsortedEvents) {

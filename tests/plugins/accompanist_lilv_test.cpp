@@ -121,7 +121,8 @@ TEST(AccompanistBundle, LoadsAsDuetAccompanistWithItsPorts) {
                                                symbols::chord,
                                                symbols::next_chord,
                                                symbols::ck,
-                                               symbols::lstm_loaded};
+                                               symbols::lstm_loaded,
+                                               symbols::reset};
     ASSERT_EQ(lilv_plugin_get_num_ports(plugin), expected.size());
     for (std::uint32_t i = 0; i < expected.size(); ++i) {
         const LilvPort* port = lilv_plugin_get_port_by_index(plugin, i);
@@ -494,6 +495,36 @@ TEST(AccompanistLifecycle, DeactivationReleasesTheSoundingChord) {
     EXPECT_EQ(host.control(symbols::bar), 0.0f);
     host.run(4 * 48000, 64);
     EXPECT_TRUE(take_midi(host, symbols::chords_out).empty());
+    EXPECT_EQ(host.allocations(), 0u);
+}
+
+// A rise of the reset trigger ends the phrase as deactivation does: the period that sees it
+// releases the sounding chord at its first frame and the bar output returns to 0; holding the
+// trigger high does nothing more, and the next note starts a phrase at bar 1 again.
+TEST(AccompanistLifecycle, ResetEndsThePhraseOnItsRise) {
+    Lv2TestHost host(accompanist::uris::plugin, host_options());
+    host.control(symbols::tempo) = take::tempo_bpm;
+    use_template(host);
+    host.activate();
+    queue(host, take::melody(first));
+    host.run(first + take::bar + 1000, 64); // bar 2's chord sounds
+    ASSERT_EQ(take_midi(host, symbols::chords_out).size(), 3u);
+    ASSERT_EQ(host.control(symbols::bar), 2.0f);
+    take_midi(host, symbols::cue_out);
+
+    host.control(symbols::reset) = 1.0f;
+    host.run(64, 64);
+    const std::vector<Event> released = {
+        {0, {0x80, 48, 0}}, {0, {0x80, 52, 0}}, {0, {0x80, 55, 0}}};
+    const std::vector<Event> chords = take_midi(host, symbols::chords_out);
+    ASSERT_EQ(chords.size(), 3u);
+    for (std::size_t i = 0; i < chords.size(); ++i)
+        EXPECT_EQ(chords[i].bytes, released[i].bytes);
+    EXPECT_EQ(host.control(symbols::bar), 0.0f);
+    host.run(64 * 10, 64); // still high: no second reset, nothing sounds
+    EXPECT_TRUE(take_midi(host, symbols::chords_out).empty());
+    host.control(symbols::reset) = 0.0f;
+    host.run(64, 64);
     EXPECT_EQ(host.allocations(), 0u);
 }
 

@@ -12,6 +12,7 @@ add_library(duet_ui_widgets STATIC
     control_surface.cpp
     emergency_stop_button.cpp
     meter_panel.cpp
+    piano_roll_view.cpp
     plugin_strip.cpp
     robot_panel.cpp
     value_text.cpp)

@@ -1,0 +1,602 @@
+#include "window/main_window.hpp"
+
+#include "engine/demo.hpp"
+#include "widgets/chord_lane.hpp"
+#include "widgets/meter_panel.hpp"
+#include "widgets/piano_roll_view.hpp"
+#include "widgets/plugin_strip.hpp"
+#include "widgets/robot_panel.hpp"
+
+#include <QAction>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QHBoxLayout>
+#include <QKeySequence>
+#include <QLabel>
+#include <QMenu>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QScrollArea>
+#include <QSplitter>
+#include <QStatusBar>
+#include <QTimer>
+#include <QToolBar>
+#include <QVBoxLayout>
+#include <exception>
+
+namespace duet::window {
+
+namespace {
+
+QString text_of(const std::exception& e) {
+    return QString::fromStdString(e.what());
+}
+
+QString path_text(const std::filesystem::path& p) {
+    return QString::fromStdString(p.string());
+}
+
+} // namespace
+
+MainWindow::MainWindow(WindowOptions options, QWidget* parent)
+    : QMainWindow(parent), options_(std::move(options)),
+      arm_model_(robot::RobotModel::from_file(options_.urdf)),
+      recent_(options_.settings_organisation, options_.settings_application) {
+    prompt_ = [this](const QString& question) {
+        const auto answer = QMessageBox::question(
+            this, tr("Unsaved changes"), question,
+            QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+        if (answer == QMessageBox::Save)
+            return UnsavedChoice::save;
+        if (answer == QMessageBox::Discard)
+            return UnsavedChoice::discard;
+        return UnsavedChoice::cancel;
+    };
+    build_menus();
+    build_transport();
+    build_layout();
+    timer_ = new QTimer(this);
+    timer_->setInterval(kRefreshMs);
+    connect(timer_, &QTimer::timeout, this, &MainWindow::tick);
+    timer_->start();
+    update_actions();
+    update_title();
+    show_status(tr("No session open"));
+}
+
+MainWindow::~MainWindow() {
+    timer_->stop();
+    unbind();
+}
+
+// ---- building ---------------------------------------------------------------------------------
+
+void MainWindow::build_menus() {
+    QMenu* file = menuBar()->addMenu(tr("&File"));
+    new_ = file->addAction(tr("&New Session"), this, &MainWindow::on_new);
+    new_->setShortcut(QKeySequence::New);
+    demo_ = file->addAction(tr("Open &Demo Session"), this, &MainWindow::on_demo);
+    open_ = file->addAction(tr("&Open…"), this, &MainWindow::on_open);
+    open_->setShortcut(QKeySequence::Open);
+    recent_menu_ = file->addMenu(tr("Open &Recent"));
+    file->addSeparator();
+    save_ = file->addAction(tr("&Save"), this, [this] { on_save(); });
+    save_->setShortcut(QKeySequence::Save);
+    save_as_ = file->addAction(tr("Save &As…"), this, [this] { on_save_as(); });
+    save_as_->setShortcut(QKeySequence::SaveAs);
+    file->addSeparator();
+    quit_ = file->addAction(tr("&Quit"), this, &QWidget::close);
+    quit_->setShortcut(QKeySequence::Quit);
+    if (options_.session_managed) {
+        // The session manager opens and names sessions (NSM API: no Open or Save As).
+        for (QAction* a : {new_, demo_, open_, save_as_})
+            a->setVisible(false);
+        recent_menu_->menuAction()->setVisible(false);
+    }
+    refill_recent_menu();
+
+    QMenu* help = menuBar()->addMenu(tr("&Help"));
+    help->addAction(tr("&About Duet"), this, [this] {
+        QMessageBox::about(this, tr("About Duet"),
+                           tr("<b>Duet</b><p>Rehearse with a robot co-player: an LSTM accompanist "
+                              "that follows you bar by bar, a UR5 arm or a soft synth to play "
+                              "its chords, and meters of how well you keep together.</p>"));
+    });
+}
+
+void MainWindow::build_transport() {
+    QToolBar* bar = addToolBar(tr("Transport"));
+    bar->setObjectName(QStringLiteral("transport"));
+    bar->setMovable(false);
+    play_ = bar->addAction(tr("▶ Play"), this, [this] {
+        try {
+            transport_->play();
+            show_status(tr("Playing the melody"));
+        } catch (const std::exception& e) {
+            show_status(tr("Cannot play: %1").arg(text_of(e)));
+        }
+    });
+    play_->setToolTip(tr("Start the built-in player from the beginning of its melody (Space)"));
+    play_->setShortcut(Qt::Key_Space);
+    stop_ = bar->addAction(tr("■ Stop"), this, [this] {
+        try {
+            transport_->stop();
+            show_status(tr("Stopped"));
+        } catch (const std::exception& e) {
+            show_status(tr("Cannot stop: %1").arg(text_of(e)));
+        }
+    });
+    stop_->setToolTip(tr("Stop the built-in player"));
+    reset_ = bar->addAction(tr("↺ Reset phrase"), this, [this] {
+        transport_->reset_phrase();
+        meter_panel_->clear();
+        show_status(tr("Phrase reset: the next note is bar 1"));
+    });
+    reset_->setToolTip(tr("End the accompanist's phrase now: its chords stop and the next note "
+                          "starts bar 1"));
+    bar->addSeparator();
+    record_ = bar->addAction(tr("● Record"));
+    record_->setCheckable(true);
+    record_->setToolTip(tr("Record the take: both voices from now (or from the player's start)"));
+    connect(record_, &QAction::toggled, this, &MainWindow::on_record);
+    export_ = bar->addAction(tr("Export Take…"), this, &MainWindow::on_export);
+    export_->setToolTip(tr("Write the take as MIDI, WAV and a JSON report"));
+}
+
+void MainWindow::build_layout() {
+    auto* rack = new QWidget;
+    rack_layout_ = new QVBoxLayout(rack);
+    rack_layout_->addStretch(1);
+    auto* rack_scroll = new QScrollArea;
+    rack_scroll->setObjectName(QStringLiteral("rack"));
+    rack_scroll->setWidget(rack);
+    rack_scroll->setWidgetResizable(true);
+    rack_scroll->setMinimumWidth(340);
+
+    chord_lane_ = new ui::ChordLane;
+    piano_roll_ = new ui::PianoRollView;
+    piano_roll_->set_span(kPianoRollSeconds);
+    meter_panel_ = new ui::MeterPanel;
+    auto* centre = new QSplitter(Qt::Vertical);
+    centre->addWidget(chord_lane_);
+    centre->addWidget(piano_roll_);
+    centre->addWidget(meter_panel_);
+    centre->setStretchFactor(1, 2);
+    centre->setStretchFactor(2, 2);
+
+    robot_panel_ = new ui::RobotPanel(arm_model_);
+
+    auto* main = new QSplitter(Qt::Horizontal);
+    main->addWidget(rack_scroll);
+    main->addWidget(centre);
+    main->addWidget(robot_panel_);
+    main->setStretchFactor(1, 3);
+    main->setStretchFactor(2, 2);
+    setCentralWidget(main);
+
+    server_label_ = new QLabel;
+    statusBar()->addPermanentWidget(server_label_);
+    resize(1500, 900);
+}
+
+// ---- sessions ---------------------------------------------------------------------------------
+
+engine::RehearsalOptions MainWindow::options_for(const std::filesystem::path& file) const {
+    engine::RehearsalOptions o = options_.rehearsal;
+    if (!file.empty())
+        o.base_dir = std::filesystem::absolute(file).parent_path();
+    return o;
+}
+
+engine::Rehearsal* MainWindow::rehearsal() {
+    return supervisor_ ? supervisor_->rehearsal() : nullptr;
+}
+
+QString MainWindow::open_session(const engine::Session& session,
+                                 const std::filesystem::path& file) {
+    std::optional<engine::Session> previous;
+    std::filesystem::path previous_file = file_;
+    if (engine::Rehearsal* r = rehearsal())
+        previous = r->capture();
+    else if (supervisor_)
+        previous = supervisor_->last_known();
+    close_session();
+    try {
+        supervisor_ = std::make_unique<engine::Supervisor>(session, options_for(file), 10);
+    } catch (const std::exception& e) {
+        const QString error = text_of(e);
+        if (previous) {
+            try {
+                supervisor_ =
+                    std::make_unique<engine::Supervisor>(*previous, options_for(previous_file), 10);
+                file_ = previous_file;
+                bind();
+            } catch (const std::exception& again) {
+                show_status(tr("The previous session could not be reopened either: %1")
+                                .arg(text_of(again)));
+            }
+        }
+        update_actions();
+        update_title();
+        return error;
+    }
+    file_ = file;
+    bind();
+    set_baseline();
+    if (!file.empty())
+        recent_.add(path_text(file));
+    refill_recent_menu();
+    update_actions();
+    update_title();
+    show_status(file.empty() ? tr("New session") : tr("Opened %1").arg(path_text(file)));
+    emit session_changed();
+    return {};
+}
+
+QString MainWindow::open_file(const std::filesystem::path& file) {
+    engine::Session session;
+    try {
+        session = engine::Session::load(file); // validated whole before anything closes
+    } catch (const std::exception& e) {
+        return text_of(e);
+    }
+    return open_session(session, file);
+}
+
+QString MainWindow::save_to(const std::filesystem::path& file) {
+    engine::Rehearsal* r = rehearsal();
+    if (r == nullptr && !supervisor_)
+        return tr("no session is open");
+    try {
+        const engine::Session now = r != nullptr ? r->capture() : supervisor_->last_known();
+        now.save(file);
+        file_ = file;
+        baseline_ = now;
+        dirty_ = false;
+    } catch (const std::exception& e) {
+        return text_of(e);
+    }
+    recent_.add(path_text(file));
+    refill_recent_menu();
+    update_title();
+    show_status(tr("Saved %1").arg(path_text(file)));
+    return {};
+}
+
+void MainWindow::close_session() {
+    if (!supervisor_)
+        return;
+    record_->blockSignals(true);
+    record_->setChecked(false);
+    record_->blockSignals(false);
+    unbind();
+    supervisor_.reset();
+    baseline_.reset();
+    dirty_ = false;
+    file_.clear();
+    update_actions();
+    update_title();
+    emit session_changed();
+}
+
+void MainWindow::set_baseline() {
+    baseline_.reset();
+    opened_at_ = std::chrono::steady_clock::now();
+    dirty_ = false;
+}
+
+void MainWindow::check_dirty() {
+    engine::Rehearsal* r = rehearsal();
+    if (r == nullptr) {
+        // Closed, or the server is away: nothing can have changed meanwhile.
+        if (!supervisor_)
+            dirty_ = false;
+        return;
+    }
+    if (!baseline_) {
+        if (std::chrono::steady_clock::now() - opened_at_ < std::chrono::seconds(1))
+            return;
+        baseline_ = r->capture();
+    }
+    dirty_ = !(r->capture() == *baseline_);
+    update_title();
+}
+
+bool MainWindow::settle_unsaved_changes() {
+    check_dirty();
+    if (!dirty_)
+        return true;
+    const QString name =
+        file_.empty() ? tr("The new session") : QFileInfo(path_text(file_)).fileName();
+    switch (prompt_(tr("%1 has unsaved changes. Save them?").arg(name))) {
+    case UnsavedChoice::save:
+        return on_save();
+    case UnsavedChoice::discard:
+        return true;
+    case UnsavedChoice::cancel:
+        return false;
+    }
+    return false;
+}
+
+// ---- binding the widgets to the open rehearsal
+// ---------------------------------------------------
+
+void MainWindow::bind() {
+    unbind();
+    engine::Rehearsal* r = rehearsal();
+    if (r == nullptr)
+        return;
+    transport_ = std::make_unique<engine::Transport>(*r);
+    for (const auto& instance : r->plugins()) {
+        surfaces_.push_back(std::make_unique<InstanceSurface>(r->world(), *instance));
+        auto* strip = new ui::PluginStrip(*surfaces_.back());
+        strip->setTitle(QString::fromStdString(instance->client_name()));
+        connect(strip, &ui::PluginStrip::control_refused, this, [this](const QString& symbol) {
+            show_status(tr("The plugin did not take the change of %1").arg(symbol));
+        });
+        connect(strip, &ui::PluginStrip::preset_failed, this, [this](const QString& label) {
+            show_status(tr("The preset %1 could not be loaded").arg(label));
+        });
+        rack_layout_->insertWidget(rack_layout_->count() - 1, strip);
+        strips_.push_back(strip);
+    }
+    const auto surface_of = [&](host::PluginInstance* instance) -> ui::ControlSurface* {
+        for (const auto& s : surfaces_)
+            if (&s->instance() == instance)
+                return s.get();
+        return nullptr;
+    };
+    chord_lane_->set_surface(surface_of(r->accompanist()));
+    meter_panel_->set_surface(surface_of(r->meter()));
+    meter_panel_->clear();
+    robot_panel_->set_surface(surface_of(r->robot()));
+    piano_roll_->clear();
+    const auto rate = r->sample_rate();
+    server_label_->setText(tr("JACK %1 · %2 Hz")
+                               .arg(r->server_name().empty()
+                                        ? tr("default server")
+                                        : QString::fromStdString(r->server_name()))
+                               .arg(rate));
+}
+
+void MainWindow::unbind() {
+    // The widgets let go of the surfaces before the surfaces (and then the instances) go.
+    chord_lane_->set_surface(nullptr);
+    meter_panel_->set_surface(nullptr);
+    robot_panel_->set_surface(nullptr);
+    for (ui::PluginStrip* strip : strips_)
+        delete strip;
+    strips_.clear();
+    surfaces_.clear();
+    transport_.reset();
+}
+
+// ---- the timer ----------------------------------------------------------------------------------
+
+void MainWindow::tick() {
+    // Nothing may escape a slot; a failure shows in the status bar and the next tick tries again.
+    try {
+        refresh_all();
+    } catch (const std::exception& e) {
+        show_status(tr("Error: %1").arg(text_of(e)));
+    }
+}
+
+void MainWindow::refresh_all() {
+    ++ticks_;
+    // A session whose server has gone: the widgets let go of it at once, before anything reads
+    // a dead client; the supervisor then reports the loss.
+    if (engine::Rehearsal* r = rehearsal();
+        r && !r->server_alive() && (transport_ || !surfaces_.empty()))
+        unbind();
+    if (supervisor_ && ticks_ % kSuperviseEvery == 0) {
+        switch (supervisor_->tick()) {
+        case engine::Supervisor::Event::lost: {
+            record_->setChecked(false);
+            const QString reason = QString::fromStdString(supervisor_->lost_reason());
+            server_label_->setText(tr("JACK server gone — waiting for it to return"));
+            show_status(tr("The JACK server went away (%1); the session reopens when it returns")
+                            .arg(reason));
+            update_actions();
+            emit server_lost(reason);
+            break;
+        }
+        case engine::Supervisor::Event::restored:
+            bind();
+            show_status(tr("The JACK server is back: the session was reopened"));
+            update_actions();
+            emit server_restored();
+            break;
+        case engine::Supervisor::Event::running:
+        case engine::Supervisor::Event::waiting:
+            break;
+        }
+    }
+    if (rehearsal() != nullptr && rehearsal()->server_alive()) {
+        for (ui::PluginStrip* strip : strips_)
+            strip->refresh();
+        chord_lane_->refresh();
+        meter_panel_->refresh();
+        robot_panel_->refresh();
+        if (transport_) {
+            transport_->poll();
+            engine::Transport::Monitor m = transport_->monitor(kPianoRollSeconds);
+            piano_roll_->show_notes(std::move(m.human), std::move(m.partner), m.now);
+        }
+        if (!baseline_ || ticks_ % (1000 / kRefreshMs) == 0)
+            check_dirty();
+        update_actions();
+    }
+}
+
+// ---- actions
+// --------------------------------------------------------------------------------------
+
+void MainWindow::update_actions() {
+    const bool open = rehearsal() != nullptr;
+    const bool player = open && transport_ && transport_->has_player();
+    play_->setEnabled(player);
+    stop_->setEnabled(player && transport_->playing());
+    reset_->setEnabled(open && rehearsal()->accompanist() != nullptr);
+    record_->setEnabled(open && transport_ && transport_->can_record());
+    export_->setEnabled(open && transport_ && (transport_->recording() || transport_->take()));
+    save_->setEnabled(supervisor_ != nullptr);
+    save_as_->setEnabled(supervisor_ != nullptr && !options_.session_managed);
+}
+
+void MainWindow::update_title() {
+    QString name = file_.empty() ? tr("New session") : QFileInfo(path_text(file_)).fileName();
+    if (!supervisor_)
+        name = tr("No session");
+    setWindowTitle(
+        QStringLiteral("%1%2 — Duet").arg(name, dirty_ ? QStringLiteral(" *") : QString()));
+}
+
+void MainWindow::show_status(const QString& text) {
+    status_ = text;
+    statusBar()->showMessage(text);
+}
+
+QString MainWindow::status_text() const {
+    return status_;
+}
+
+void MainWindow::refill_recent_menu() {
+    recent_menu_->clear();
+    const QStringList files = recent_.files();
+    for (const QString& f : files) {
+        recent_menu_
+            ->addAction(QFileInfo(f).fileName(), this,
+                        [this, f] {
+                            if (!settle_unsaved_changes())
+                                return;
+                            if (const QString error = open_file(f.toStdString()); !error.isEmpty())
+                                QMessageBox::warning(this, tr("Cannot open the session"), error);
+                        })
+            ->setToolTip(f);
+    }
+    recent_menu_->setEnabled(!files.isEmpty());
+}
+
+void MainWindow::on_new() {
+    if (!settle_unsaved_changes())
+        return;
+    if (const QString error = open_session(engine::new_session(options_.rehearsal.helper_suffix));
+        !error.isEmpty())
+        QMessageBox::warning(this, tr("Cannot open a new session"), error);
+}
+
+void MainWindow::on_demo() {
+    if (!settle_unsaved_changes())
+        return;
+    try {
+        const engine::Session demo =
+            engine::demo_session(engine::default_demo_melody(), options_.rehearsal.helper_suffix);
+        if (const QString error = open_session(demo); !error.isEmpty())
+            QMessageBox::warning(this, tr("Cannot open the demo session"), error);
+    } catch (const std::exception& e) {
+        QMessageBox::warning(this, tr("Cannot open the demo session"), text_of(e));
+    }
+}
+
+void MainWindow::on_open() {
+    if (!settle_unsaved_changes())
+        return;
+    const QString file = QFileDialog::getOpenFileName(this, tr("Open Session"), QString(),
+                                                      tr("Duet sessions (*.json);;All files (*)"));
+    if (file.isEmpty())
+        return;
+    if (const QString error = open_file(file.toStdString()); !error.isEmpty())
+        QMessageBox::warning(this, tr("Cannot open the session"), error);
+}
+
+bool MainWindow::on_save() {
+    if (file_.empty())
+        return on_save_as();
+    if (const QString error = save_to(file_); !error.isEmpty()) {
+        QMessageBox::warning(this, tr("Cannot save the session"), error);
+        return false;
+    }
+    return true;
+}
+
+bool MainWindow::on_save_as() {
+    if (options_.session_managed)
+        return on_save();
+    QString file = QFileDialog::getSaveFileName(this, tr("Save Session"), QString(),
+                                                tr("Duet sessions (*.json)"));
+    if (file.isEmpty())
+        return false;
+    if (QFileInfo(file).suffix().isEmpty())
+        file += QStringLiteral(".json");
+    if (const QString error = save_to(file.toStdString()); !error.isEmpty()) {
+        QMessageBox::warning(this, tr("Cannot save the session"), error);
+        return false;
+    }
+    return true;
+}
+
+void MainWindow::on_record(bool on) {
+    if (!transport_)
+        return;
+    try {
+        if (on) {
+            transport_->record();
+            meter_panel_->clear();
+            show_status(transport_->has_player() && !transport_->playing()
+                            ? tr("Recording: the take starts with the player (Play)")
+                            : tr("Recording"));
+        } else {
+            transport_->stop_recording();
+            const auto take = transport_->take();
+            show_status(tr("Take recorded: %1 melody notes, %2 chord notes")
+                            .arg(take ? take->melody.size() : 0)
+                            .arg(take ? take->chords.size() : 0));
+        }
+    } catch (const std::exception& e) {
+        show_status(tr("Cannot record: %1").arg(text_of(e)));
+        record_->blockSignals(true);
+        record_->setChecked(false);
+        record_->blockSignals(false);
+    }
+    update_actions();
+}
+
+QString MainWindow::export_take_to(const QString& dir) {
+    if (!transport_)
+        return tr("no session is open");
+    try {
+        const engine::TakeFiles files = transport_->export_take(dir.toStdString());
+        show_status(
+            tr("Exported the take: %1, %2%3")
+                .arg(path_text(files.midi), path_text(files.json),
+                     files.wav.empty() ? QString() : QStringLiteral(", ") + path_text(files.wav)));
+        return {};
+    } catch (const std::exception& e) {
+        return text_of(e);
+    }
+}
+
+void MainWindow::on_export() {
+    const QString dir = QFileDialog::getExistingDirectory(this, tr("Export the Take to"));
+    if (dir.isEmpty())
+        return;
+    if (const QString error = export_take_to(dir); !error.isEmpty())
+        QMessageBox::warning(this, tr("Cannot export the take"), error);
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+    if (!settle_unsaved_changes()) {
+        event->ignore();
+        return;
+    }
+    timer_->stop();
+    unbind();
+    supervisor_.reset();
+    event->accept();
+}
+
+} // namespace duet::window
