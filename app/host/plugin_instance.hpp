@@ -124,6 +124,15 @@ public:
     /// worker's work() is held off). Throws StateError when the text does not parse or is the
     /// state of another plugin.
     void restore_state(const std::string& turtle);
+    /// One string property (atom:String) of the plugin's state: what its state:interface save()
+    /// stores now under `property_uri`; nullopt when the plugin has no state interface or does
+    /// not store that property as a string. Safe while running, as save_state() is.
+    std::optional<std::string> state_string(const std::string& property_uri) const;
+    /// Restores the one string property `property_uri` through the plugin's state:interface
+    /// restore(), which is given nothing else (a plugin keeps what it is not given), with the
+    /// same pause as restore_state(). Throws StateError when the plugin has no state interface
+    /// or its restore() fails.
+    void restore_state_string(const std::string& property_uri, const std::string& value);
 
     /// The plugin's presets, sorted by label.
     std::vector<PresetInfo> presets() const;

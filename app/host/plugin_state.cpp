@@ -121,6 +121,75 @@ void PluginInstance::restore(const LilvState* state) {
         throw StateError("restoring a state onto LV2 plugin '" + name_ + "': " + restore_problem_);
 }
 
+namespace {
+
+/// What state_string() asks the plugin's save() for, and what restore_state_string() gives its
+/// restore().
+struct OneProperty {
+    LV2_URID key = 0;
+    LV2_URID string_type = 0;
+    std::optional<std::string> value;
+};
+
+LV2_State_Status store_one(LV2_State_Handle handle, std::uint32_t key, const void* value,
+                           std::size_t size, std::uint32_t type, std::uint32_t) {
+    auto& wanted = *static_cast<OneProperty*>(handle);
+    if (key == wanted.key && type == wanted.string_type && size > 0) {
+        const auto* text = static_cast<const char*>(value);
+        wanted.value = std::string(text, strnlen(text, size));
+    }
+    return LV2_STATE_SUCCESS;
+}
+
+const void* retrieve_one(LV2_State_Handle handle, std::uint32_t key, std::size_t* size,
+                         std::uint32_t* type, std::uint32_t* flags) {
+    const auto& given = *static_cast<const OneProperty*>(handle);
+    if (key != given.key || !given.value)
+        return nullptr;
+    *size = given.value->size() + 1; // an atom:String's body holds its terminating NUL
+    *type = given.string_type;
+    *flags = LV2_STATE_IS_POD | LV2_STATE_IS_PORTABLE;
+    return given.value->c_str();
+}
+
+} // namespace
+
+std::optional<std::string> PluginInstance::state_string(const std::string& property_uri) const {
+    const auto* state = static_cast<const LV2_State_Interface*>(
+        lilv_instance_get_extension_data(instance_.get(), LV2_STATE__interface));
+    if (state == nullptr || state->save == nullptr)
+        return std::nullopt;
+    UridMap& urids = world_.urids();
+    OneProperty wanted{urids.map(property_uri.c_str()), urids.map(LV2_ATOM__String), {}};
+    state->save(lilv_instance_get_handle(instance_.get()), &store_one, &wanted,
+                LV2_STATE_IS_POD | LV2_STATE_IS_PORTABLE, features_->for_state());
+    return wanted.value;
+}
+
+void PluginInstance::restore_state_string(const std::string& property_uri,
+                                          const std::string& value) {
+    const auto* state = static_cast<const LV2_State_Interface*>(
+        lilv_instance_get_extension_data(instance_.get(), LV2_STATE__interface));
+    if (state == nullptr || state->restore == nullptr)
+        throw StateError("LV2 plugin '" + name_ + "' has no state to restore <" + property_uri +
+                         "> into");
+    UridMap& urids = world_.urids();
+    const OneProperty given{urids.map(property_uri.c_str()), urids.map(LV2_ATOM__String), value};
+    const std::lock_guard instance_lock(instance_mutex_);
+    LV2_State_Status status = LV2_STATE_SUCCESS;
+    {
+        std::optional<Pause> pause;
+        if (!thread_safe_restore_)
+            pause.emplace(*this);
+        const std::lock_guard work_lock(worker_.work_mutex());
+        status = state->restore(lilv_instance_get_handle(instance_.get()), &retrieve_one,
+                                const_cast<OneProperty*>(&given), 0, features_->for_state());
+    }
+    if (status != LV2_STATE_SUCCESS)
+        throw StateError("LV2 plugin '" + name_ + "' refused <" + property_uri + "> (status " +
+                         std::to_string(static_cast<int>(status)) + ")");
+}
+
 std::vector<PresetInfo> PluginInstance::presets() const {
     const Nodes& nodes = world_.nodes();
     std::vector<PresetInfo> found;

@@ -1,6 +1,9 @@
 #include "window/main_window.hpp"
 
 #include "engine/demo.hpp"
+#include "robot.lv2/robot_uris.hpp"
+#include "robot/keyboard_file.hpp"
+#include "widgets/calibration_editor.hpp"
 #include "widgets/chord_lane.hpp"
 #include "widgets/meter_panel.hpp"
 #include "widgets/piano_roll_view.hpp"
@@ -167,6 +170,8 @@ void MainWindow::build_layout() {
     centre->setStretchFactor(2, 2);
 
     robot_panel_ = new ui::RobotPanel(arm_model_);
+    connect(robot_panel_, &ui::RobotPanel::calibrate_requested, this,
+            [this] { open_calibration_editor(); });
 
     auto* main = new QSplitter(Qt::Horizontal);
     main->addWidget(rack_scroll);
@@ -372,6 +377,66 @@ void MainWindow::unbind() {
     strips_.clear();
     surfaces_.clear();
     transport_.reset();
+}
+
+// ---- the keyboard calibration ------------------------------------------------------------------
+
+std::optional<robot::KeyboardCalibration> MainWindow::keyboard_calibration() {
+    engine::Rehearsal* r = rehearsal();
+    host::PluginInstance* arm = r != nullptr ? r->robot() : nullptr;
+    if (arm == nullptr)
+        return std::nullopt;
+    const std::optional<std::string> text = arm->state_string(plugins::robot::uris::keyboard);
+    if (!text)
+        return robot::KeyboardCalibration{};
+    try {
+        return robot::parse_keyboard(*text, arm->client_name());
+    } catch (const std::exception& e) {
+        show_status(tr("The robot's calibration does not read: %1").arg(text_of(e)));
+        return robot::KeyboardCalibration{};
+    }
+}
+
+QString MainWindow::apply_calibration(const robot::KeyboardCalibration& calibration) {
+    engine::Rehearsal* r = rehearsal();
+    host::PluginInstance* arm = r != nullptr ? r->robot() : nullptr;
+    if (arm == nullptr)
+        return tr("this session has no robot");
+    if (const auto problem = calibration.problem())
+        return QString::fromStdString(*problem);
+    try {
+        arm->restore_state_string(plugins::robot::uris::keyboard,
+                                  robot::serialize_keyboard(calibration));
+    } catch (const std::exception& e) {
+        return text_of(e);
+    }
+    show_status(tr("The robot has a new keyboard calibration"));
+    return {};
+}
+
+ui::CalibrationEditor* MainWindow::open_calibration_editor() {
+    const std::optional<robot::KeyboardCalibration> current = keyboard_calibration();
+    if (!current)
+        return nullptr;
+    auto* editor = new ui::CalibrationEditor(*current, this);
+    editor->setAttribute(Qt::WA_DeleteOnClose);
+    editor->set_pose_source([this]() -> std::optional<robot::Joints> {
+        engine::Rehearsal* r = rehearsal();
+        host::PluginInstance* arm = r != nullptr ? r->robot() : nullptr;
+        if (arm == nullptr)
+            return std::nullopt;
+        robot::Joints q;
+        for (int j = 0; j < robot::kJointCount; ++j)
+            q[j] = arm->control("joint_" + std::to_string(j + 1));
+        return q;
+    });
+    connect(editor, &QDialog::accepted, this, [this, editor] {
+        if (const QString error = apply_calibration(editor->calibration()); !error.isEmpty())
+            QMessageBox::warning(this, tr("Cannot calibrate the robot"), error);
+    });
+    editor->setWindowModality(Qt::WindowModal);
+    editor->show();
+    return editor;
 }
 
 // ---- the timer ----------------------------------------------------------------------------------

@@ -4,6 +4,7 @@
 #include "engine/session.hpp"
 #include "engine/supervisor.hpp"
 #include "engine/transport.hpp"
+#include "robot/keyboard_geometry.hpp"
 #include "robot/robot_model.hpp"
 #include "window/instance_surface.hpp"
 #include "window/recent_sessions.hpp"
@@ -26,6 +27,7 @@ class QVBoxLayout;
 QT_END_NAMESPACE
 
 namespace duet::ui {
+class CalibrationEditor;
 class ChordLane;
 class MeterPanel;
 class PianoRollView;
@@ -99,6 +101,16 @@ public:
     /// Checks dirty() now. The comparison starts a second after opening (the server's graph takes
     /// the session's connections asynchronously): the first check after that takes the baseline.
     void check_dirty();
+
+    /// The robot's keyboard calibration, as its plugin's state holds it; nullopt without a robot
+    /// (or while the server is away).
+    std::optional<robot::KeyboardCalibration> keyboard_calibration();
+    /// Gives the robot plugin a new keyboard calibration (its arm restarts with it); it is kept
+    /// in the plugin's state, so in the session. Returns an empty string or the error.
+    QString apply_calibration(const robot::KeyboardCalibration& calibration);
+    /// Opens the calibration editor on the robot's calibration (window-modal; OK applies it, the
+    /// arm's current pose can be taken as the reference); nullptr without a robot.
+    ui::CalibrationEditor* open_calibration_editor();
 
     /// The widgets, for tests and screenshots.
     const std::vector<ui::PluginStrip*>& strips() const { return strips_; }

@@ -2,6 +2,7 @@
 
 #include "common/midi_input.hpp"
 #include "robot/keyboard.hpp"
+#include "robot/keyboard_file.hpp"
 #include "robot/kinematics.hpp"
 #include "robot/robot_model.hpp"
 #include "robot_uris.hpp"
@@ -23,10 +24,11 @@ LV2_URID map_uri(const LV2_URID_Map& map, const char* uri) {
     return map.map(map.handle, uri);
 }
 
-std::unique_ptr<arm::ArmDriver> make_driver(const std::filesystem::path& urdf) {
+std::unique_ptr<arm::ArmDriver> make_driver(const std::filesystem::path& urdf,
+                                            const duet::robot::KeyboardCalibration& calibration) {
     const duet::robot::RobotModel model = duet::robot::RobotModel::from_file(urdf);
     duet::robot::Kinematics kinematics(model);
-    const duet::robot::Keyboard keyboard(duet::robot::KeyboardCalibration{}, kinematics);
+    const duet::robot::Keyboard keyboard(calibration, kinematics);
     return std::make_unique<arm::ArmDriver>(model, keyboard, arm::ArmDriverSettings{});
 }
 
@@ -34,15 +36,21 @@ std::unique_ptr<arm::ArmDriver> make_driver(const std::filesystem::path& urdf) {
 
 RobotOutput::RobotOutput(double sample_rate, const std::filesystem::path& bundle,
                          const LV2_URID_Map& map, LV2_Log_Log* log)
-    : sample_rate_(sample_rate), atom_sequence_(map_uri(map, LV2_ATOM__Sequence)),
+    : sample_rate_(sample_rate), urdf_(bundle / urdf_file),
+      atom_sequence_(map_uri(map, LV2_ATOM__Sequence)),
       atom_object_(map_uri(map, LV2_ATOM__Object)), atom_string_(map_uri(map, LV2_ATOM__String)),
       atom_int_(map_uri(map, LV2_ATOM__Int)), atom_urid_(map_uri(map, LV2_ATOM__URID)),
       midi_event_(map_uri(map, LV2_MIDI__MidiEvent)), patch_set_(map_uri(map, LV2_PATCH__Set)),
       patch_property_(map_uri(map, LV2_PATCH__property)),
       patch_value_(map_uri(map, LV2_PATCH__value)), address_urids_(map),
-      driver_(make_driver(bundle / urdf_file)), keys_out_(map) {
+      keyboard_(map_uri(map, uris::keyboard)), driver_(make_driver(urdf_, calibration_)),
+      keys_out_(map) {
     lv2_log_logger_init(&logger_, const_cast<LV2_URID_Map*>(&map), log);
     arm::AddressRequest::from(driver_->address(), pending_address_);
+    start_driver();
+}
+
+void RobotOutput::start_driver() {
     driver_->on_change([this](arm::LinkState state, std::string_view why) {
         // The control thread: LV2 log functions may be called from any non-real-time thread.
         const std::string text(why);
@@ -55,6 +63,23 @@ RobotOutput::RobotOutput(double sample_rate, const std::filesystem::path& bundle
                          text.c_str());
     });
     driver_->start();
+}
+
+void RobotOutput::recalibrate(const duet::robot::KeyboardCalibration& calibration) {
+    std::unique_ptr<arm::ArmDriver> next = make_driver(urdf_, calibration);
+    driver_->stop();
+    driver_ = std::move(next);
+    calibration_ = calibration;
+    // Everything the controls say goes to the new driver at the next run().
+    mode_ = -1.0f;
+    rate_ = 0.0f;
+    estop_ = -1.0f;
+    auto_reconnect_ = -1.0f;
+    lookahead_ = -1.0f;
+    gain_ = -1.0f;
+    start_driver();
+    driver_->request_address(pending_address_);
+    lv2_log_note(&logger_, "Duet Robot: a new keyboard calibration: the arm restarted with it\n");
 }
 
 RobotOutput::~RobotOutput() {
@@ -236,7 +261,13 @@ void RobotOutput::write_outputs() noexcept {
 LV2_State_Status RobotOutput::save(LV2_State_Store_Function store,
                                    LV2_State_Handle handle) const noexcept {
     try {
-        return save_address(address_urids_, driver_->address(), store, handle);
+        const LV2_State_Status saved =
+            save_address(address_urids_, driver_->address(), store, handle);
+        if (saved != LV2_STATE_SUCCESS)
+            return saved;
+        const std::string keyboard = duet::robot::serialize_keyboard(calibration_);
+        return store(handle, keyboard_, keyboard.c_str(), keyboard.size() + 1, atom_string_,
+                     LV2_STATE_IS_POD | LV2_STATE_IS_PORTABLE);
     } catch (...) {
         return LV2_STATE_ERR_UNKNOWN;
     }
@@ -249,6 +280,26 @@ LV2_State_Status RobotOutput::restore(LV2_State_Retrieve_Function retrieve,
             restore_address(address_urids_, pending_address_.address(), retrieve, handle);
         if (address && arm::AddressRequest::from(*address, pending_address_))
             driver_->request_address(pending_address_);
+        std::size_t size = 0;
+        std::uint32_t type = 0, flags = 0;
+        const void* keyboard = retrieve(handle, keyboard_, &size, &type, &flags);
+        if (keyboard == nullptr)
+            return LV2_STATE_SUCCESS;
+        if (type != atom_string_) {
+            lv2_log_error(&logger_, "Duet Robot: the keyboard calibration is not a string\n");
+            return LV2_STATE_ERR_BAD_TYPE;
+        }
+        const auto* text = static_cast<const char*>(keyboard);
+        try {
+            const duet::robot::KeyboardCalibration calibration = duet::robot::parse_keyboard(
+                std::string(text, strnlen(text, size)), "the keyboard calibration");
+            if (!(duet::robot::serialize_keyboard(calibration) ==
+                  duet::robot::serialize_keyboard(calibration_)))
+                recalibrate(calibration);
+        } catch (const duet::robot::KeyboardFileError& e) {
+            lv2_log_error(&logger_, "Duet Robot: %s; the arm keeps its calibration\n", e.what());
+            return LV2_STATE_ERR_BAD_TYPE;
+        }
         return LV2_STATE_SUCCESS;
     } catch (...) {
         return LV2_STATE_ERR_UNKNOWN;

@@ -5,6 +5,7 @@
 #include "cue_chords.hpp"
 #include "midi/midi_event.hpp"
 #include "ports.hpp"
+#include "robot/keyboard_geometry.hpp"
 #include "state.hpp"
 
 #include <array>
@@ -30,7 +31,8 @@ namespace duet::plugins::robot {
 ///
 /// Threads: the constructor loads the arm, measures its strokes and starts the control thread;
 /// run() only reads and writes lock-free rings and atomics, never allocating, locking or
-/// blocking. save() may run beside run(); restore() never does.
+/// blocking. save() may run beside run(); restore() never does (a restored keyboard calibration
+/// replaces the driver there).
 class RobotOutput {
 public:
     /// Throws std::runtime_error when the arm's description cannot be read from the bundle.
@@ -58,14 +60,22 @@ private:
     void write_keys(std::uint32_t frames, double period_start) noexcept;
     void write_outputs() noexcept;
     void set_output(PortIndex port, float value) noexcept;
+    /// Hooks the driver's log and starts it.
+    void start_driver();
+    /// Restarts the arm with `calibration`: a new driver replaces the running one, gets the
+    /// address, and every control is sent to it again at the next run().
+    void recalibrate(const duet::robot::KeyboardCalibration& calibration);
 
     const double sample_rate_;
+    const std::filesystem::path urdf_;
     LV2_Log_Logger logger_;
     const LV2_URID atom_sequence_, atom_object_, atom_string_, atom_int_, atom_urid_, midi_event_;
     const LV2_URID patch_set_, patch_property_, patch_value_;
     const AddressUrids address_urids_;
+    const LV2_URID keyboard_; ///< the keyboard property
     std::array<void*, port_count> ports_{};
 
+    duet::robot::KeyboardCalibration calibration_; ///< the driver's; changed by restore() only
     std::unique_ptr<arm::ArmDriver> driver_;
     CueChords chords_;
     std::array<midi::MidiEvent, 128> cue_notes_{};

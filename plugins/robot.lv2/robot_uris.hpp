@@ -10,7 +10,10 @@
 //   rtdePort       atom:Int, its RTDE port (30004)
 //   scriptPort     atom:Int, the port the control program is sent to (30002 or 30003)
 //   dashboardPort  atom:Int, its dashboard port (29999)
-// The same four properties may be set while running with a patch:Set message on cue_in (a new
+//   keyboard       atom:String, the keyboard calibration as a keyboard file's JSON
+//                  (robot::serialize_keyboard: geometry, reference chord, root and pose, chord
+//                  placement); restoring one restarts the arm's control thread with it
+// The four address properties may be set while running with a patch:Set message on cue_in (a new
 // address reconnects in robot mode).
 
 namespace duet::plugins::robot {
@@ -23,6 +26,7 @@ inline constexpr const char* host = "http://duet-music.org/plugins/robot#host";
 inline constexpr const char* rtdePort = "http://duet-music.org/plugins/robot#rtdePort";
 inline constexpr const char* scriptPort = "http://duet-music.org/plugins/robot#scriptPort";
 inline constexpr const char* dashboardPort = "http://duet-music.org/plugins/robot#dashboardPort";
+inline constexpr const char* keyboard = "http://duet-music.org/plugins/robot#keyboard";
 } // namespace uris
 
 /// The version of the state properties this build writes.

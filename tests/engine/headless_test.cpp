@@ -1,6 +1,7 @@
 // `duet --headless`: the demo plays its melody to the end and writes the take; session files that
 // are corrupt, from a newer version or mistyped are refused with a clear message and leave no
 // JACK client behind.
+#include "duet_run.hpp"
 #include "engine/session.hpp"
 #include "engine_fixture.hpp"
 #include "midi/midi_file.hpp"
@@ -17,29 +18,6 @@
 
 namespace duet::engine::test {
 namespace {
-
-struct DuetRun {
-    int status = -1;
-    std::string output; ///< stdout and stderr
-};
-
-DuetRun run_duet(const std::string& arguments) {
-    const std::string command = std::string(DUET_EXE) + " " + arguments + " 2>&1";
-    DuetRun run;
-    FILE* pipe = popen(command.c_str(), "r");
-    if (pipe == nullptr)
-        return run;
-    char buffer[4096];
-    while (const std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe))
-        run.output.append(buffer, n);
-    const int status = pclose(pipe);
-    run.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return run;
-}
-
-std::string quoted(const std::filesystem::path& p) {
-    return "'" + p.string() + "'";
-}
 
 class Headless : public EngineJackTest {
 protected:

@@ -129,4 +129,17 @@ printf 'take: %s melody notes, %s chord notes\n' "$melody_notes" "$chord_notes"
 [ "$melody_notes" -gt 0 ] || fail "the take has no melody notes"
 [ "$chord_notes" -gt 0 ] || fail "the take has no chord notes"
 
+# With the window built in, the unpacked duet also opens its window (offscreen) and draws it.
+if "$root/usr/bin/duet" --help | grep -q -- '--screenshot'; then
+    step "the unpacked duet's window"
+    shot="$work/window.png"
+    status=0
+    (cd "$work" && env -u LV2_PATH -u DUET_RESOURCES QT_QPA_PLATFORM=offscreen \
+        "$root/usr/bin/duet" --demo --server "$jack_name" --no-start-server --seconds 4 \
+        --screenshot "$shot") >"$work/window.log" 2>&1 || status=$?
+    [ "$status" -eq 0 ] || { cat "$work/window.log"; fail "duet's window exited with status $status"; }
+    [ -s "$shot" ] || fail "no screenshot $shot"
+    echo "window: $(wc -c <"$shot") bytes of PNG"
+fi
+
 step "ok"

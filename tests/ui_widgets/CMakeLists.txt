@@ -7,7 +7,8 @@ set(ui_widgets_lv2_path "${DUET_LV2_BUILD_DIR}")
 set(ui_widgets_plugins duet_lv2_accompanist duet_lv2_robot duet_lv2_meter)
 
 add_executable(duet_test_ui_widgets main.cpp plugin_strip_test.cpp chord_lane_test.cpp
-               meter_panel_test.cpp robot_panel_test.cpp piano_roll_view_test.cpp)
+               meter_panel_test.cpp robot_panel_test.cpp piano_roll_view_test.cpp
+               calibration_editor_test.cpp)
 target_include_directories(duet_test_ui_widgets PRIVATE "${PROJECT_SOURCE_DIR}/plugins/robot.lv2")
 target_link_libraries(duet_test_ui_widgets PRIVATE duet_window_surfaces duet_test_support
                       duet_warnings Qt6::Test GTest::gtest)

@@ -8,12 +8,14 @@ pkg_check_modules(LIBLO REQUIRED IMPORTED_TARGET liblo)
 # The session-manager test talks to the NSM client tests' fake server.
 add_executable(duet_test_window "${PROJECT_SOURCE_DIR}/tests/ui_widgets/main.cpp"
                main_window_test.cpp server_loss_test.cpp nsm_link_test.cpp
+               duet_window_command_test.cpp
                "${PROJECT_SOURCE_DIR}/tests/nsm/fake_nsm_server.cpp")
 target_include_directories(duet_test_window PRIVATE "${PROJECT_SOURCE_DIR}/tests/engine"
                            "${PROJECT_SOURCE_DIR}/tests/nsm")
 target_link_libraries(duet_test_window PRIVATE duet_window duet_test_support duet_warnings
                       nlohmann_json::nlohmann_json PkgConfig::LIBLO Qt6::Test GTest::gtest)
-add_dependencies(duet_test_window duet_lv2_accompanist duet_lv2_meter duet_lv2_robot)
+target_compile_definitions(duet_test_window PRIVATE DUET_EXE="$<TARGET_FILE:duet>")
+add_dependencies(duet_test_window duet duet_lv2_accompanist duet_lv2_meter duet_lv2_robot)
 gtest_discover_tests(duet_test_window DISCOVERY_TIMEOUT 30
                      PROPERTIES LABELS "integration" RUN_SERIAL TRUE TIMEOUT 300
                                 ENVIRONMENT "LV2_PATH=${DUET_LV2_BUILD_DIR}")

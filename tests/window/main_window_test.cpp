@@ -3,8 +3,12 @@
 // round-trip through files, and it rides out the server going away.
 #include "engine/demo.hpp"
 #include "engine_fixture.hpp"
+#include "host/host_error.hpp"
+#include "qstring_print.hpp"
+#include "robot/keyboard_file.hpp"
 #include "support/eventually.hpp"
 #include "support/paths.hpp"
+#include "widgets/calibration_editor.hpp"
 #include "widgets/chord_lane.hpp"
 #include "widgets/meter_panel.hpp"
 #include "widgets/piano_roll_view.hpp"
@@ -15,9 +19,11 @@
 #include <QAction>
 #include <QApplication>
 #include <QComboBox>
+#include <QDoubleSpinBox>
 #include <QGuiApplication>
 #include <QImage>
 #include <QLabel>
+#include <QPushButton>
 #include <QSettings>
 #include <QSlider>
 #include <QSpinBox>
@@ -294,6 +300,53 @@ TEST_F(MainWindowTest, ResetPhraseStartsTheBarsAgain) {
     EXPECT_TRUE(eventually_shown([&] {
         return window.rehearsal()->accompanist()->control("reset") == 0.0f;
     })) << "the trigger drops again";
+}
+
+TEST_F(MainWindowTest, TheKeyboardCalibrationReachesTheRobotAndTheSession) {
+    const std::filesystem::path file = temporary.filePath(QStringLiteral("k.json")).toStdString();
+    robot::KeyboardCalibration wanted;
+    {
+        MainWindow window(window_options());
+        ASSERT_EQ(window.open_session(demo()), QString());
+        const std::optional<robot::KeyboardCalibration> before = window.keyboard_calibration();
+        ASSERT_TRUE(before);
+        EXPECT_EQ(robot::serialize_keyboard(*before),
+                  robot::serialize_keyboard(robot::KeyboardCalibration{}));
+
+        // Through the editor, as a user would: a wider key, the reference pose from the arm.
+        ui::CalibrationEditor* editor = window.open_calibration_editor();
+        ASSERT_NE(editor, nullptr);
+        editor->white_key_width()->setValue(24.0);
+        ASSERT_TRUE(eventually_shown(
+            [&] { return window.rehearsal()->robot()->control("joint_2") != 0.0f; }));
+        editor->use_pose_button()->click();
+        wanted = editor->calibration();
+        EXPECT_DOUBLE_EQ(wanted.geometry.white_key_width, 0.024);
+        editor->accept();
+        const std::optional<robot::KeyboardCalibration> after = window.keyboard_calibration();
+        ASSERT_TRUE(after);
+        EXPECT_EQ(robot::serialize_keyboard(*after), robot::serialize_keyboard(wanted));
+        // The arm runs again with it.
+        EXPECT_TRUE(eventually_shown([&] {
+            return window.robot_panel()->status_label()->text() == QStringLiteral("Running");
+        })) << window.robot_panel()->status_label()->text().toStdString();
+
+        // A calibration the plugin cannot use is refused and changes nothing.
+        EXPECT_THROW(window.rehearsal()->robot()->restore_state_string(
+                         "http://duet-music.org/plugins/robot#keyboard", "{}"),
+                     host::StateError);
+        robot::KeyboardCalibration narrow = wanted;
+        narrow.geometry.white_key_width = 0.005;
+        EXPECT_FALSE(window.apply_calibration(narrow).isEmpty());
+        EXPECT_EQ(robot::serialize_keyboard(*window.keyboard_calibration()),
+                  robot::serialize_keyboard(wanted));
+        ASSERT_EQ(window.save_to(file), QString());
+    }
+    MainWindow window(window_options());
+    ASSERT_EQ(window.open_file(file), QString());
+    const std::optional<robot::KeyboardCalibration> reopened = window.keyboard_calibration();
+    ASSERT_TRUE(reopened);
+    EXPECT_EQ(robot::serialize_keyboard(*reopened), robot::serialize_keyboard(wanted));
 }
 
 } // namespace

@@ -3,6 +3,7 @@
 // the manager when it has unsaved changes, and opens the same session again later.
 #include "engine_fixture.hpp"
 #include "fake_nsm_server.hpp"
+#include "qstring_print.hpp"
 #include "support/eventually.hpp"
 #include "support/paths.hpp"
 #include "widgets/plugin_strip.hpp"

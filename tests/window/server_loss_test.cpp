@@ -2,6 +2,7 @@
 // server of the same name returns, the session comes back as it was.
 #include "engine/demo.hpp"
 #include "engine_fixture.hpp"
+#include "qstring_print.hpp"
 #include "support/eventually.hpp"
 #include "support/paths.hpp"
 #include "widgets/plugin_strip.hpp"

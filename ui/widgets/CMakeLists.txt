@@ -7,6 +7,7 @@ find_package(orocos_kdl REQUIRED)
 add_library(duet_ui_widgets STATIC
     arm_chain.cpp
     arm_view.cpp
+    calibration_editor.cpp
     chord_lane.cpp
     control_kind.cpp
     control_surface.cpp

@@ -61,6 +61,12 @@ RobotPanel::RobotPanel(const robot::RobotModel& model, QWidget* parent) : QWidge
     controls->addWidget(new QLabel(tr("Mode"), this));
     controls->addWidget(mode_, 1);
     controls->addWidget(reset_);
+    calibrate_ = new QPushButton(tr("Keyboard…"), this);
+    calibrate_->setObjectName(QStringLiteral("calibrate"));
+    calibrate_->setToolTip(tr("Edit the keyboard calibration: the keys, the reference chord and "
+                              "pose, and where each chord is played"));
+    connect(calibrate_, &QPushButton::clicked, this, &RobotPanel::calibrate_requested);
+    controls->addWidget(calibrate_);
     column->addLayout(controls);
 
     auto* readings = new QFormLayout;

@@ -24,8 +24,9 @@ class EmergencyStopButton;
 /// The robot co-player: the EMERGENCY STOP button on top (see EmergencyStopButton: Esc engages
 /// it from anywhere in the application), the mode selector (simulation / emulator / robot) and a
 /// Reset button (pulses the `reset` trigger: clears a fault or a protective stop, retries a lost
-/// connection), the arm's status and the lead it requires, the six joint angles, and the arm drawn
-/// from them from the side and from above (ArmView).
+/// connection) and Keyboard… (asks for the calibration editor), the arm's status and the lead it
+/// requires, the six joint angles, and the arm drawn from them from the side and from above
+/// (ArmView).
 ///
 /// Fed from the robot plugin's controls by refresh() (the window's ~30 Hz timer): symbols mode,
 /// emergency_stop, reset (inputs), status, lead, joint_1 … joint_6 (outputs). A port the surface
@@ -46,6 +47,8 @@ public:
     EmergencyStopButton* stop_button() const { return stop_; }
     QComboBox* mode_box() const { return mode_; }
     QPushButton* reset_button() const { return reset_; }
+    /// "Keyboard…": emits calibrate_requested() (the window opens the calibration editor).
+    QPushButton* calibrate_button() const { return calibrate_; }
     QLabel* status_label() const { return status_; }
     QLabel* lead_label() const { return lead_; }
     QLabel* joint_label(int joint) const { return joints_[std::size_t(joint)]; }
@@ -53,6 +56,10 @@ public:
 
 public slots:
     void refresh();
+
+signals:
+    /// The user asked to edit the keyboard calibration.
+    void calibrate_requested();
 
 private:
     using Port = std::optional<std::uint32_t>;
@@ -68,6 +75,7 @@ private:
     EmergencyStopButton* stop_ = nullptr;
     QComboBox* mode_ = nullptr;
     QPushButton* reset_ = nullptr;
+    QPushButton* calibrate_ = nullptr;
     QLabel* status_ = nullptr;
     QLabel* lead_ = nullptr;
     std::array<QLabel*, robot::kJointCount> joints_{};
