@@ -7,12 +7,15 @@
 #include "support/jack_server.hpp"
 #include "support/paths.hpp"
 
+#include <filesystem>
 #include <set>
+#include <system_error>
 #include <string>
 
 #include <gtest/gtest.h>
 
 #include <jack/jack.h>
+#include <unistd.h>
 
 namespace duet::engine::test {
 
@@ -21,6 +24,21 @@ inline duet::test::JackServer::Options server_options() {
     options.period = 1024;
     return options;
 }
+
+/// A folder in the build tree for one test's files, made for it and removed after it.
+struct ScratchDir {
+    explicit ScratchDir(const std::string& name)
+        : path(duet::test::binary_dir() / (name + "-" + std::to_string(getpid()))) {
+        std::filesystem::create_directories(path);
+    }
+    ~ScratchDir() {
+        std::error_code ignored;
+        std::filesystem::remove_all(path, ignored);
+    }
+    ScratchDir(const ScratchDir&) = delete;
+    ScratchDir& operator=(const ScratchDir&) = delete;
+    const std::filesystem::path path;
+};
 
 class EngineJackTest : public ::testing::Test {
 protected:

@@ -21,10 +21,8 @@ namespace {
 
 class Headless : public EngineJackTest {
 protected:
-    std::filesystem::path dir =
-        duet::test::binary_dir() / ("headless-test-" + std::to_string(getpid()));
-    void SetUp() override { std::filesystem::create_directories(dir); }
-    void TearDown() override { std::filesystem::remove_all(dir); }
+    ScratchDir scratch{"headless-test"};
+    const std::filesystem::path& dir = scratch.path;
 
     std::string on_server() const {
         return "--server " + server.name() + " --no-start-server --name-suffix " + suffix;

@@ -24,10 +24,8 @@ using namespace std::chrono_literals;
 
 class RehearsalTest : public EngineJackTest {
 protected:
-    std::filesystem::path dir =
-        duet::test::binary_dir() / ("rehearsal-test-" + std::to_string(getpid()));
-    void SetUp() override { std::filesystem::create_directories(dir); }
-    void TearDown() override { std::filesystem::remove_all(dir); }
+    ScratchDir scratch{"rehearsal-test"};
+    const std::filesystem::path& dir = scratch.path;
 
     Session demo() const { return demo_session(melody(), suffix); }
 };

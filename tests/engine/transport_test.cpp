@@ -19,10 +19,8 @@ using namespace std::chrono_literals;
 
 class TransportTest : public EngineJackTest {
 protected:
-    std::filesystem::path dir =
-        duet::test::binary_dir() / ("transport-test-" + std::to_string(getpid()));
-    void SetUp() override { std::filesystem::create_directories(dir); }
-    void TearDown() override { std::filesystem::remove_all(dir); }
+    ScratchDir scratch{"transport-test"};
+    const std::filesystem::path& dir = scratch.path;
 };
 
 /// Frère Jacques' first bars as a keyboard would send them: quarter notes at 100 BPM.

@@ -474,16 +474,21 @@ TEST_P(AccompanistInLilv, MovingEveryControlWhilePlayingAllocatesNothing) {
 
 // deactivate() ends the phrase: the first period after the next activate() releases the chord
 // that was sounding, at its first frame, on both outputs.
-TEST(AccompanistLifecycle, DeactivationReleasesTheSoundingChord) {
-    Lv2TestHost host(accompanist::uris::plugin, host_options());
+/// Activates `host` with the template model and plays the take into bar 2, whose chord (three
+/// notes) then sounds; takes what both outputs wrote so far.
+std::vector<Event> sound_bar_two(Lv2TestHost& host) {
     host.control(symbols::tempo) = take::tempo_bpm;
     use_template(host);
     host.activate();
     queue(host, take::melody(first));
-    host.run(first + take::bar + 1000, 64); // bar 2's chord sounds
-    const std::vector<Event> struck = take_midi(host, symbols::chords_out);
-    ASSERT_EQ(struck.size(), 3u);
+    host.run(first + take::bar + 1000, 64);
     take_midi(host, symbols::cue_out);
+    return take_midi(host, symbols::chords_out);
+}
+
+TEST(AccompanistLifecycle, DeactivationReleasesTheSoundingChord) {
+    Lv2TestHost host(accompanist::uris::plugin, host_options());
+    ASSERT_EQ(sound_bar_two(host).size(), 3u);
     host.deactivate();
     host.activate(); // the host's clock restarts at 0
 
@@ -503,14 +508,8 @@ TEST(AccompanistLifecycle, DeactivationReleasesTheSoundingChord) {
 // trigger high does nothing more, and the next note starts a phrase at bar 1 again.
 TEST(AccompanistLifecycle, ResetEndsThePhraseOnItsRise) {
     Lv2TestHost host(accompanist::uris::plugin, host_options());
-    host.control(symbols::tempo) = take::tempo_bpm;
-    use_template(host);
-    host.activate();
-    queue(host, take::melody(first));
-    host.run(first + take::bar + 1000, 64); // bar 2's chord sounds
-    ASSERT_EQ(take_midi(host, symbols::chords_out).size(), 3u);
+    ASSERT_EQ(sound_bar_two(host).size(), 3u);
     ASSERT_EQ(host.control(symbols::bar), 2.0f);
-    take_midi(host, symbols::cue_out);
 
     host.control(symbols::reset) = 1.0f;
     host.run(64, 64);

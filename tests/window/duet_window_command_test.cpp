@@ -16,10 +16,8 @@ namespace {
 
 class DuetWindowCommand : public EngineJackTest {
 protected:
-    std::filesystem::path dir =
-        duet::test::binary_dir() / ("duet-window-command-" + std::to_string(getpid()));
-    void SetUp() override { std::filesystem::create_directories(dir); }
-    void TearDown() override { std::filesystem::remove_all(dir); }
+    ScratchDir scratch{"duet-window-command"};
+    const std::filesystem::path& dir = scratch.path;
 
     std::string on_server() const {
         return "--server " + server.name() + " --no-start-server --name-suffix " + suffix;

@@ -4,7 +4,7 @@
 #include "engine/demo.hpp"
 #include "engine_fixture.hpp"
 #include "host/host_error.hpp"
-#include "qstring_print.hpp"
+#include "window_test.hpp"
 #include "robot/keyboard_file.hpp"
 #include "support/eventually.hpp"
 #include "support/paths.hpp"
@@ -42,17 +42,6 @@ namespace {
 using duet::engine::test::EngineJackTest;
 using duet::test::eventually;
 using namespace std::chrono_literals;
-
-/// Lets Qt run (the window's timer, repaints) until `condition` holds or `limit` passes.
-template <class Condition>
-bool eventually_shown(Condition condition, std::chrono::milliseconds limit = 30s) {
-    return eventually(
-        [&] {
-            QApplication::processEvents(QEventLoop::AllEvents, 20);
-            return condition();
-        },
-        limit);
-}
 
 std::filesystem::path pictures() {
     const std::filesystem::path dir = duet::test::binary_dir() / "screenshots";

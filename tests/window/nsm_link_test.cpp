@@ -3,7 +3,7 @@
 // the manager when it has unsaved changes, and opens the same session again later.
 #include "engine_fixture.hpp"
 #include "fake_nsm_server.hpp"
-#include "qstring_print.hpp"
+#include "window_test.hpp"
 #include "support/eventually.hpp"
 #include "support/paths.hpp"
 #include "widgets/plugin_strip.hpp"
@@ -41,9 +41,8 @@ protected:
     /// Runs Qt (the link's poll timer, the window's) and the fake server until `condition`.
     template <class Condition>
     bool until(Condition condition, std::chrono::milliseconds limit = 30s) {
-        return duet::test::eventually(
+        return eventually_shown(
             [&] {
-                QApplication::processEvents(QEventLoop::AllEvents, 20);
                 fake.poll();
                 return condition();
             },

@@ -2,7 +2,7 @@
 // server of the same name returns, the session comes back as it was.
 #include "engine/demo.hpp"
 #include "engine_fixture.hpp"
-#include "qstring_print.hpp"
+#include "window_test.hpp"
 #include "support/eventually.hpp"
 #include "support/paths.hpp"
 #include "widgets/plugin_strip.hpp"
@@ -23,16 +23,6 @@ namespace {
 
 using duet::test::eventually;
 using namespace std::chrono_literals;
-
-template <class Condition>
-bool eventually_shown(Condition condition, std::chrono::milliseconds limit = 60s) {
-    return eventually(
-        [&] {
-            QApplication::processEvents(QEventLoop::AllEvents, 20);
-            return condition();
-        },
-        limit);
-}
 
 TEST(MainWindowServer, EmptiesWhenTheServerGoesAndFillsAgainWhenItReturns) {
     auto settings = engine::test::server_options();
