@@ -5,7 +5,8 @@ add_library(duet_window_surfaces STATIC control_ports.cpp instance_surface.cpp)
 target_include_directories(duet_window_surfaces PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/..")
 target_link_libraries(duet_window_surfaces PUBLIC duet_ui_widgets duet_host PRIVATE duet_warnings)
 
-add_library(duet_window STATIC main_window.cpp nsm_link.cpp recent_sessions.cpp)
+add_library(duet_window STATIC main_window.cpp nsm_link.cpp player_dialog.cpp
+            recent_sessions.cpp)
 set_target_properties(duet_window PROPERTIES AUTOMOC ON)
 target_include_directories(duet_window PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/..")
 target_include_directories(duet_window PRIVATE "${PROJECT_SOURCE_DIR}/plugins")

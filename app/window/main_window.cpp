@@ -9,6 +9,7 @@
 #include "widgets/piano_roll_view.hpp"
 #include "widgets/plugin_strip.hpp"
 #include "widgets/robot_panel.hpp"
+#include "window/player_dialog.hpp"
 
 #include <QAction>
 #include <QApplication>
@@ -145,6 +146,9 @@ void MainWindow::build_transport() {
     record_->setToolTip(tr("Record the take: both voices from now (or from the player's start)"));
     connect(record_, &QAction::toggled, this, &MainWindow::on_record);
     export_ = bar->addAction(tr("Export Take…"), this, &MainWindow::on_export);
+    bar->addSeparator();
+    player_ = bar->addAction(tr("Player…"), this, [this] { open_player_dialog(); });
+    player_->setToolTip(tr("The built-in player: its melody, tempo drift and timing jitter"));
     export_->setToolTip(tr("Write the take as MIDI, WAV and a JSON report"));
 }
 
@@ -379,6 +383,39 @@ void MainWindow::unbind() {
     transport_.reset();
 }
 
+// ---- the player ---------------------------------------------------------------------------------
+
+QString MainWindow::set_player(const engine::PlayerSettings& player) {
+    engine::Rehearsal* r = rehearsal();
+    if (r == nullptr)
+        return tr("no session is open");
+    engine::Session session = r->capture();
+    session.player = player;
+    const std::optional<engine::Session> saved = baseline_;
+    const std::filesystem::path file = file_;
+    const QString error = open_session(session, file);
+    // The same session with another player (or, when that failed, as it was): what was saved is
+    // still what counts as saved.
+    baseline_ = saved;
+    check_dirty();
+    return error;
+}
+
+QDialog* MainWindow::open_player_dialog() {
+    engine::Rehearsal* r = rehearsal();
+    if (r == nullptr)
+        return nullptr;
+    auto* dialog = new PlayerDialog(r->capture().player, this);
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    connect(dialog, &QDialog::accepted, this, [this, dialog] {
+        if (const QString error = set_player(dialog->settings()); !error.isEmpty())
+            QMessageBox::warning(this, tr("Cannot change the player"), error);
+    });
+    dialog->setWindowModality(Qt::WindowModal);
+    dialog->show();
+    return dialog;
+}
+
 // ---- the keyboard calibration ------------------------------------------------------------------
 
 std::optional<robot::KeyboardCalibration> MainWindow::keyboard_calibration() {
@@ -502,6 +539,7 @@ void MainWindow::refresh_all() {
 
 void MainWindow::update_actions() {
     const bool open = rehearsal() != nullptr;
+    player_->setEnabled(open);
     const bool player = open && transport_ && transport_->has_player();
     play_->setEnabled(player);
     stop_->setEnabled(player && transport_->playing());

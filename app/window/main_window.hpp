@@ -20,6 +20,7 @@
 
 QT_BEGIN_NAMESPACE
 class QAction;
+class QDialog;
 class QLabel;
 class QMenu;
 class QTimer;
@@ -112,6 +113,13 @@ public:
     /// arm's current pose can be taken as the reference); nullptr without a robot.
     ui::CalibrationEditor* open_calibration_editor();
 
+    /// Gives the built-in player new settings (engine::PlayerSettings: on or off, the melody,
+    /// drift and jitter): the session is reopened with them, everything else as it is now, and
+    /// is then unsaved. Returns an empty string or the error (the session then stays as it was).
+    QString set_player(const engine::PlayerSettings& player);
+    /// Opens the player dialog (window-modal; OK applies it).
+    QDialog* open_player_dialog();
+
     /// The widgets, for tests and screenshots.
     const std::vector<ui::PluginStrip*>& strips() const { return strips_; }
     ui::ChordLane* chord_lane() const { return chord_lane_; }
@@ -124,6 +132,7 @@ public:
     QAction* reset_action() const { return reset_; }
     QAction* record_action() const { return record_; }
     QAction* export_action() const { return export_; }
+    QAction* player_action() const { return player_; }
     QAction* save_action() const { return save_; }
     QAction* save_as_action() const { return save_as_; }
     QAction* open_action() const { return open_; }
@@ -209,6 +218,7 @@ private:
     QAction* reset_ = nullptr;
     QAction* record_ = nullptr;
     QAction* export_ = nullptr;
+    QAction* player_ = nullptr;
 };
 
 } // namespace duet::window

@@ -4,7 +4,6 @@
 #include "engine/demo.hpp"
 #include "engine_fixture.hpp"
 #include "host/host_error.hpp"
-#include "window_test.hpp"
 #include "robot/keyboard_file.hpp"
 #include "support/eventually.hpp"
 #include "support/paths.hpp"
@@ -15,6 +14,7 @@
 #include "widgets/plugin_strip.hpp"
 #include "widgets/robot_panel.hpp"
 #include "window/main_window.hpp"
+#include "window_test.hpp"
 
 #include <QAction>
 #include <QApplication>
@@ -28,6 +28,7 @@
 #include <QSlider>
 #include <QSpinBox>
 #include <QTemporaryDir>
+#include <cmath>
 #include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -289,6 +290,48 @@ TEST_F(MainWindowTest, ResetPhraseStartsTheBarsAgain) {
     EXPECT_TRUE(eventually_shown([&] {
         return window.rehearsal()->accompanist()->control("reset") == 0.0f;
     })) << "the trigger drops again";
+}
+
+TEST_F(MainWindowTest, ThePlayersMelodyDriftAndJitterAreChosenInTheWindow) {
+    MainWindow window(window_options());
+    ASSERT_EQ(window.open_session(engine::new_session(suffix)), QString());
+    EXPECT_FALSE(window.play_action()->isEnabled()) << "a new session has no player";
+    eventually_shown([] { return false; }, 1200ms);
+    window.check_dirty();
+    ASSERT_FALSE(window.dirty());
+
+    engine::PlayerSettings player = window.rehearsal()->capture().player;
+    player.enabled = true;
+    player.melody = melody("frere_jacques.mid").string();
+    player.drift = 0.1;
+    player.jitter = 0.01;
+    ASSERT_EQ(window.set_player(player), QString());
+    ASSERT_NE(window.transport(), nullptr);
+    EXPECT_TRUE(window.transport()->has_player());
+    EXPECT_TRUE(window.play_action()->isEnabled());
+    EXPECT_EQ(window.rehearsal()->capture().player, player);
+    EXPECT_TRUE(window.dirty()) << "the player changed since the session was opened";
+    // Drift and jitter moved the onsets away from the written ones (the same player without them).
+    const std::vector<midi::Note> performed = window.rehearsal()->performance();
+    engine::PlayerSettings exact = player;
+    exact.drift = 0.0;
+    exact.jitter = 0.0;
+    ASSERT_EQ(window.set_player(exact), QString());
+    const std::vector<midi::Note> written = window.rehearsal()->performance();
+    ASSERT_EQ(performed.size(), written.size());
+    std::size_t moved = 0;
+    for (std::size_t i = 0; i < written.size(); ++i)
+        moved += std::abs(performed[i].on - written[i].on) > 0.001 ? 1 : 0;
+    EXPECT_GT(moved, written.size() / 2);
+    ASSERT_EQ(window.set_player(player), QString());
+
+    // A melody that is not there: the error names it and the session stays as it was.
+    engine::PlayerSettings missing = player;
+    missing.melody = "no-such-melody.mid";
+    const QString error = window.set_player(missing);
+    EXPECT_TRUE(error.contains(QStringLiteral("no-such-melody.mid"))) << error.toStdString();
+    ASSERT_NE(window.rehearsal(), nullptr);
+    EXPECT_EQ(window.rehearsal()->capture().player, player);
 }
 
 TEST_F(MainWindowTest, TheKeyboardCalibrationReachesTheRobotAndTheSession) {

@@ -3,12 +3,12 @@
 // the manager when it has unsaved changes, and opens the same session again later.
 #include "engine_fixture.hpp"
 #include "fake_nsm_server.hpp"
-#include "window_test.hpp"
 #include "support/eventually.hpp"
 #include "support/paths.hpp"
 #include "widgets/plugin_strip.hpp"
 #include "window/main_window.hpp"
 #include "window/nsm_link.hpp"
+#include "window_test.hpp"
 
 #include <QAction>
 #include <QApplication>

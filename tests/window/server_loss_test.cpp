@@ -2,11 +2,11 @@
 // server of the same name returns, the session comes back as it was.
 #include "engine/demo.hpp"
 #include "engine_fixture.hpp"
-#include "window_test.hpp"
 #include "support/eventually.hpp"
 #include "support/paths.hpp"
 #include "widgets/plugin_strip.hpp"
 #include "window/main_window.hpp"
+#include "window_test.hpp"
 
 #include <QAction>
 #include <QApplication>
