@@ -14,11 +14,14 @@
 #include <QAction>
 #include <QApplication>
 #include <QCloseEvent>
+#include <QDialogButtonBox>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QHBoxLayout>
 #include <QKeySequence>
 #include <QLabel>
+#include <QLineEdit>
+#include <QListWidget>
 #include <QMenu>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -100,6 +103,12 @@ void MainWindow::build_menus() {
         recent_menu_->menuAction()->setVisible(false);
     }
     refill_recent_menu();
+
+    QMenu* plugins = menuBar()->addMenu(tr("&Plugins"));
+    add_plugin_ =
+        plugins->addAction(tr("&Add Plugin…"), this, [this] { open_add_plugin_dialog(); });
+    remove_menu_ = plugins->addMenu(tr("&Remove Plugin"));
+    remove_menu_->setEnabled(false);
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     help->addAction(tr("&About Duet"), this, [this] {
@@ -363,6 +372,7 @@ void MainWindow::bind() {
     meter_panel_->clear();
     robot_panel_->set_surface(surface_of(r->robot()));
     piano_roll_->clear();
+    refill_remove_menu();
     const auto rate = r->sample_rate();
     server_label_->setText(tr("JACK %1 · %2 Hz")
                                .arg(r->server_name().empty()
@@ -385,20 +395,131 @@ void MainWindow::unbind() {
 
 // ---- the player ---------------------------------------------------------------------------------
 
+QString MainWindow::reopen_with(const engine::Session& changed) {
+    // Before the first baseline, the session as it is now (before the change) is what was opened.
+    std::optional<engine::Session> saved = baseline_;
+    if (!saved && rehearsal() != nullptr)
+        saved = rehearsal()->capture();
+    const std::filesystem::path file = file_;
+    const QString error = open_session(changed, file);
+    // The same session changed (or, when that failed, as it was): what was saved is still what
+    // counts as saved.
+    baseline_ = saved;
+    check_dirty();
+    return error;
+}
+
 QString MainWindow::set_player(const engine::PlayerSettings& player) {
     engine::Rehearsal* r = rehearsal();
     if (r == nullptr)
         return tr("no session is open");
     engine::Session session = r->capture();
     session.player = player;
-    const std::optional<engine::Session> saved = baseline_;
-    const std::filesystem::path file = file_;
-    const QString error = open_session(session, file);
-    // The same session with another player (or, when that failed, as it was): what was saved is
-    // still what counts as saved.
-    baseline_ = saved;
-    check_dirty();
-    return error;
+    return reopen_with(session);
+}
+
+// ---- plugins ----------------------------------------------------------------------------------
+
+QString MainWindow::add_plugin(const std::string& uri) {
+    engine::Rehearsal* r = rehearsal();
+    if (r == nullptr)
+        return tr("no session is open");
+    std::string name = uri;
+    bool found = false;
+    for (const host::PluginInfo& info : r->world().plugins())
+        if (info.uri == uri) {
+            name = info.name;
+            found = true;
+        }
+    if (!found)
+        return tr("no LV2 plugin <%1> is installed").arg(QString::fromStdString(uri));
+    engine::Session session = r->capture();
+    const auto taken = [&](const std::string& candidate) {
+        for (const engine::PluginEntry& p : session.plugins)
+            if (p.name == candidate)
+                return true;
+        return false;
+    };
+    const std::string& suffix = options_.rehearsal.helper_suffix;
+    std::string client = name + suffix;
+    for (int n = 2; taken(client); ++n)
+        client = name + " " + std::to_string(n) + suffix;
+    session.plugins.push_back({uri, client, {}, {}});
+    return reopen_with(session);
+}
+
+QString MainWindow::remove_plugin(std::size_t index) {
+    engine::Rehearsal* r = rehearsal();
+    if (r == nullptr)
+        return tr("no session is open");
+    engine::Session session = r->capture();
+    if (index >= session.plugins.size())
+        return tr("the session has no plugin %1").arg(index + 1);
+    const std::string prefix = session.plugins[index].name + ":";
+    session.plugins.erase(session.plugins.begin() + static_cast<std::ptrdiff_t>(index));
+    std::erase_if(session.connections, [&](const engine::Connection& c) {
+        return c.source.rfind(prefix, 0) == 0 || c.destination.rfind(prefix, 0) == 0;
+    });
+    return reopen_with(session);
+}
+
+QDialog* MainWindow::open_add_plugin_dialog() {
+    engine::Rehearsal* r = rehearsal();
+    if (r == nullptr)
+        return nullptr;
+    auto* dialog = new QDialog(this);
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    dialog->setWindowTitle(tr("Add a Plugin"));
+    auto* filter = new QLineEdit;
+    filter->setPlaceholderText(tr("Filter by name or URI"));
+    auto* list = new QListWidget;
+    for (const host::PluginInfo& info : r->world().plugins()) {
+        auto* item = new QListWidgetItem(QString::fromStdString(info.name), list);
+        item->setToolTip(QString::fromStdString(info.uri));
+        item->setData(Qt::UserRole, QString::fromStdString(info.uri));
+    }
+    list->sortItems();
+    connect(filter, &QLineEdit::textChanged, list, [list](const QString& text) {
+        for (int i = 0; i < list->count(); ++i) {
+            QListWidgetItem* item = list->item(i);
+            item->setHidden(!item->text().contains(text, Qt::CaseInsensitive) &&
+                            !item->toolTip().contains(text, Qt::CaseInsensitive));
+        }
+    });
+    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel);
+    connect(buttons, &QDialogButtonBox::accepted, dialog, &QDialog::accept);
+    connect(buttons, &QDialogButtonBox::rejected, dialog, &QDialog::reject);
+    connect(list, &QListWidget::itemDoubleClicked, dialog, &QDialog::accept);
+    connect(dialog, &QDialog::accepted, this, [this, list] {
+        if (QListWidgetItem* item = list->currentItem())
+            if (const QString error = add_plugin(item->data(Qt::UserRole).toString().toStdString());
+                !error.isEmpty())
+                QMessageBox::warning(this, tr("Cannot add the plugin"), error);
+    });
+    auto* layout = new QVBoxLayout(dialog);
+    layout->addWidget(filter);
+    layout->addWidget(list);
+    layout->addWidget(buttons);
+    dialog->resize(520, 480);
+    dialog->setWindowModality(Qt::WindowModal);
+    dialog->show();
+    return dialog;
+}
+
+void MainWindow::refill_remove_menu() {
+    remove_menu_->clear();
+    engine::Rehearsal* r = rehearsal();
+    if (r != nullptr)
+        for (std::size_t i = 0; i < r->plugins().size(); ++i)
+            // Deferred: reopening refills this menu, which deletes the action being triggered.
+            remove_menu_->addAction(
+                QString::fromStdString(r->plugins()[i]->client_name()), this, [this, i] {
+                    QTimer::singleShot(0, this, [this, i] {
+                        if (const QString error = remove_plugin(i); !error.isEmpty())
+                            QMessageBox::warning(this, tr("Cannot remove the plugin"), error);
+                    });
+                });
+    remove_menu_->setEnabled(!remove_menu_->isEmpty());
 }
 
 QDialog* MainWindow::open_player_dialog() {
@@ -540,6 +661,7 @@ void MainWindow::refresh_all() {
 void MainWindow::update_actions() {
     const bool open = rehearsal() != nullptr;
     player_->setEnabled(open);
+    add_plugin_->setEnabled(open);
     const bool player = open && transport_ && transport_->has_player();
     play_->setEnabled(player);
     stop_->setEnabled(player && transport_->playing());
@@ -571,15 +693,16 @@ void MainWindow::refill_recent_menu() {
     recent_menu_->clear();
     const QStringList files = recent_.files();
     for (const QString& f : files) {
-        recent_menu_
-            ->addAction(QFileInfo(f).fileName(), this,
-                        [this, f] {
-                            if (!settle_unsaved_changes())
-                                return;
-                            if (const QString error = open_file(f.toStdString()); !error.isEmpty())
-                                QMessageBox::warning(this, tr("Cannot open the session"), error);
-                        })
-            ->setToolTip(f);
+        // Deferred: opening refills this menu, which deletes the action being triggered.
+        QAction* open = recent_menu_->addAction(QFileInfo(f).fileName(), this, [this, f] {
+            QTimer::singleShot(0, this, [this, f] {
+                if (!settle_unsaved_changes())
+                    return;
+                if (const QString error = open_file(f.toStdString()); !error.isEmpty())
+                    QMessageBox::warning(this, tr("Cannot open the session"), error);
+            });
+        });
+        open->setToolTip(f);
     }
     recent_menu_->setEnabled(!files.isEmpty());
 }

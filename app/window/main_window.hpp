@@ -117,6 +117,15 @@ public:
     /// drift and jitter): the session is reopened with them, everything else as it is now, and
     /// is then unsaved. Returns an empty string or the error (the session then stays as it was).
     QString set_player(const engine::PlayerSettings& player);
+    /// Adds an instance of the installed LV2 plugin `uri` (an instrument, an effect) to the
+    /// session, as its own JACK client named after the plugin; removes the session's plugin
+    /// `index` (and its connections). Both reopen the session, everything else as it is now, and
+    /// leave it unsaved. Return an empty string or the error (the session then stays as it was).
+    QString add_plugin(const std::string& uri);
+    QString remove_plugin(std::size_t index);
+    /// Opens the dialog listing the installed plugins (window-modal; OK adds the chosen one).
+    QDialog* open_add_plugin_dialog();
+
     /// Opens the player dialog (window-modal; OK applies it).
     QDialog* open_player_dialog();
 
@@ -133,6 +142,7 @@ public:
     QAction* record_action() const { return record_; }
     QAction* export_action() const { return export_; }
     QAction* player_action() const { return player_; }
+    QAction* add_plugin_action() const { return add_plugin_; }
     QAction* save_action() const { return save_; }
     QAction* save_as_action() const { return save_as_; }
     QAction* open_action() const { return open_; }
@@ -170,6 +180,9 @@ private:
     void bind();   ///< makes surfaces and strips for the open rehearsal
     void unbind(); ///< drops them (before the rehearsal goes)
     void update_actions();
+    /// Reopens the session as `changed` (same file), keeping what counts as saved.
+    QString reopen_with(const engine::Session& changed);
+    void refill_remove_menu();
     void update_title();
     void show_status(const QString& text);
     void refill_recent_menu();
@@ -207,6 +220,8 @@ private:
     ui::RobotPanel* robot_panel_ = nullptr;
     QLabel* server_label_ = nullptr;
     QMenu* recent_menu_ = nullptr;
+    QMenu* remove_menu_ = nullptr;
+    QAction* add_plugin_ = nullptr;
     QAction* new_ = nullptr;
     QAction* demo_ = nullptr;
     QAction* open_ = nullptr;

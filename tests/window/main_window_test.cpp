@@ -334,6 +334,31 @@ TEST_F(MainWindowTest, ThePlayersMelodyDriftAndJitterAreChosenInTheWindow) {
     EXPECT_EQ(window.rehearsal()->capture().player, player);
 }
 
+TEST_F(MainWindowTest, PluginsAreAddedAndRemovedWithTheirConnections) {
+    MainWindow window(window_options());
+    ASSERT_EQ(window.open_session(demo()), QString());
+    ASSERT_TRUE(eventually_shown([&] { return window.rehearsal()->connections().size() >= 5; }));
+    // A second meter: its own JACK client, named after the plugin.
+    ASSERT_EQ(window.add_plugin(engine::meter_uri), QString());
+    ASSERT_EQ(window.strips().size(), 4u);
+    EXPECT_EQ(window.strips()[3]->title().toStdString(), "Duet Meter 2" + suffix);
+    EXPECT_EQ(window.rehearsal()->plugins()[3]->client_name(), "Duet Meter 2" + suffix);
+    EXPECT_TRUE(window.dirty());
+    EXPECT_TRUE(window.add_plugin("http://example.org/not-installed").contains("not-installed"));
+    EXPECT_EQ(window.strips().size(), 4u);
+
+    // Without the accompanist there is nothing to record, and none of its connections is left.
+    ASSERT_EQ(window.remove_plugin(0), QString());
+    ASSERT_EQ(window.strips().size(), 3u);
+    EXPECT_EQ(window.rehearsal()->accompanist(), nullptr);
+    EXPECT_FALSE(window.record_action()->isEnabled());
+    for (const engine::Connection& c : window.rehearsal()->capture().connections) {
+        EXPECT_EQ(c.source.find("Duet Accompanist"), std::string::npos) << c.source;
+        EXPECT_EQ(c.destination.find("Duet Accompanist"), std::string::npos) << c.destination;
+    }
+    EXPECT_FALSE(window.remove_plugin(7).isEmpty());
+}
+
 TEST_F(MainWindowTest, TheKeyboardCalibrationReachesTheRobotAndTheSession) {
     const std::filesystem::path file = temporary.filePath(QStringLiteral("k.json")).toStdString();
     robot::KeyboardCalibration wanted;
