@@ -134,7 +134,9 @@ void Rehearsal::open_plugins() {
                                       "': " + e.what());
             }
         }
-        say("plugin: " + instance->client_name() + " (" + entry.uri + ")");
+        instance->set_bypassed(entry.bypassed);
+        say("plugin: " + instance->client_name() + " (" + entry.uri + ")" +
+            (entry.bypassed ? ", bypassed" : ""));
         plugins_.push_back(std::move(instance));
     }
     if (host::PluginInstance* arm = robot()) {
@@ -297,6 +299,7 @@ Session Rehearsal::capture() const {
             if (port.kind == host::PortKind::control && port.is_input())
                 entry.controls[port.symbol] = instance->control(port.index);
         entry.state = instance->save_state();
+        entry.bypassed = instance->bypassed();
         now.plugins.push_back(std::move(entry));
     }
     now.connections = connections();

@@ -72,6 +72,10 @@ public:
     bool boolean(const std::string& name) const {
         return field(name, json::value_t::boolean, "true or false").get<bool>();
     }
+    /// An optional field: `fallback` when it is absent, else typed as boolean() requires.
+    bool boolean_or(const std::string& name, bool fallback) const {
+        return object_.contains(name) ? boolean(name) : fallback;
+    }
     double number(const std::string& name, double low, double high) const {
         const double v = field(name, json::value_t::number_float, "a number").get<double>();
         if (!std::isfinite(v) || v < low || v > high)
@@ -127,6 +131,7 @@ PluginEntry read_plugin(const Reader& r) {
         plugin.controls[symbol] = static_cast<float>(v);
     }
     plugin.state = r.string("state");
+    plugin.bypassed = r.boolean_or("bypassed", false);
     return plugin;
 }
 
@@ -217,8 +222,11 @@ json to_json(const Session& s) {
         json controls = json::object();
         for (const auto& [symbol, value] : p.controls)
             controls[symbol] = value;
-        plugins.push_back(
-            {{"uri", p.uri}, {"name", p.name}, {"controls", controls}, {"state", p.state}});
+        plugins.push_back({{"uri", p.uri},
+                           {"name", p.name},
+                           {"controls", controls},
+                           {"state", p.state},
+                           {"bypassed", p.bypassed}});
     }
     json connections = json::array();
     for (const Connection& c : s.connections)

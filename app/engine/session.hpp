@@ -31,6 +31,8 @@ struct PluginEntry {
     /// The instance's state in Turtle (PluginInstance::save_state), empty for none. The robot
     /// plugin keeps its controller's address here.
     std::string state;
+    /// Bypassed: the host does not run it (PluginInstance::set_bypassed).
+    bool bypassed = false;
 
     friend bool operator==(const PluginEntry&, const PluginEntry&) = default;
 };
@@ -85,9 +87,10 @@ struct KeyboardSettings {
 /// A rehearsal session: what Rehearsal opens and captures, and what a session file holds (JSON).
 ///
 /// File format (version 1): an object with "format": "duet-session", "version": 1, "plugins"
-/// (array of {"uri", "name", "controls": {symbol: number}, "state": string}), "connections"
-/// (array of {"source", "destination"}), "player", "synth", "robot", "keyboard" (objects with the
-/// fields of the structs of those names). Every field is required and typed; unknown fields are
+/// (array of {"uri", "name", "controls": {symbol: number}, "state": string, "bypassed": bool}),
+/// "connections" (array of {"source", "destination"}), "player", "synth", "robot", "keyboard"
+/// (objects with the fields of the structs of those names). Every field is required and typed,
+/// except a plugin's "bypassed" (false when absent: files written before it); unknown fields are
 /// ignored.
 struct Session {
     static constexpr int format_version = 1;

@@ -210,6 +210,32 @@ void PluginInstance::skip_period(jack_nframes_t frames) noexcept {
     skipped_.fetch_add(1, std::memory_order_relaxed);
 }
 
+void PluginInstance::bypass_period(jack_nframes_t frames) noexcept {
+    while (const std::optional<ControlChange> change = controls_.try_pop())
+        control_values_[change->index] = change->value;
+    for (const PortInfo& port : ports_) {
+        const std::optional<jack::Port>& jack_port = jack_ports_[port.index];
+        if (!jack_port || !port.is_output())
+            continue;
+        void* buffer = jack_port->buffer(frames);
+        if (buffer == nullptr)
+            continue;
+        if (port.kind != PortKind::atom) {
+            std::memset(buffer, 0, sizeof(float) * frames);
+            continue;
+        }
+        jack_midi_clear_buffer(buffer);
+        if (bypassing_ || !port.midi)
+            continue;
+        for (std::uint8_t channel = 0; channel < 16; ++channel) {
+            const std::uint8_t all_notes_off[3] = {static_cast<std::uint8_t>(0xB0 | channel), 123,
+                                                   0};
+            jack_midi_event_write(buffer, 0, all_notes_off, sizeof all_notes_off);
+        }
+    }
+    bypassing_ = true;
+}
+
 void PluginInstance::process(jack_nframes_t frames) noexcept {
     in_process_.store(true, std::memory_order_seq_cst);
     if (pause_requests_.load(std::memory_order_seq_cst) > 0 ||
@@ -218,6 +244,12 @@ void PluginInstance::process(jack_nframes_t frames) noexcept {
         in_process_.store(false, std::memory_order_seq_cst);
         return;
     }
+    if (bypass_.load(std::memory_order_acquire)) {
+        bypass_period(frames);
+        in_process_.store(false, std::memory_order_seq_cst);
+        return;
+    }
+    bypassing_ = false;
     const PluginLog::AudioThreadScope audio_thread;
     LilvInstance* instance = instance_.get();
 

@@ -145,6 +145,14 @@ public:
     /// Periods the plugin has run, and periods skipped (paused, or not at the block length).
     std::uint64_t periods() const { return periods_.load(std::memory_order_acquire); }
     std::uint64_t skipped_periods() const { return skipped_.load(std::memory_order_relaxed); }
+
+    /// Bypass, for plugins with or without an lv2:enabled port: while bypassed the plugin is
+    /// not run; its outputs are silent (audio zero, MIDI empty), except that the first bypassed
+    /// period sends All Notes Off (CC 123) on the 16 channels of every MIDI output, so nothing
+    /// it started keeps sounding downstream. Control changes still reach its inputs. Lock-free;
+    /// takes effect at the next period.
+    void set_bypassed(bool bypassed) { bypass_.store(bypassed, std::memory_order_release); }
+    bool bypassed() const { return bypass_.load(std::memory_order_acquire); }
     /// MIDI events lost for lack of room (either way), and output atoms that were not MIDI.
     std::size_t midi_dropped() const { return midi_dropped_.load(std::memory_order_relaxed); }
     std::size_t non_midi_output_events() const { return not_midi_.load(std::memory_order_relaxed); }
@@ -174,6 +182,7 @@ private:
 
     void process(jack_nframes_t frames) noexcept override;
     void skip_period(jack_nframes_t frames) noexcept;
+    void bypass_period(jack_nframes_t frames) noexcept;
     static int on_buffer_size(jack_nframes_t frames, void* self) noexcept;
     void change_block_length(jack_nframes_t frames);
     void connect_buffers();
@@ -225,6 +234,8 @@ private:
     std::atomic<std::uint32_t> block_length_{0};
     std::atomic<int> pause_requests_{0};
     std::atomic<bool> in_process_{false};
+    std::atomic<bool> bypass_{false};
+    bool bypassing_ = false; ///< the process thread's: the last period was bypassed
     std::atomic<std::uint64_t> periods_{0};
     std::atomic<std::uint64_t> skipped_{0};
     std::atomic<std::size_t> midi_dropped_{0};

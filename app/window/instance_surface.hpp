@@ -28,6 +28,9 @@ public:
     bool changes_applied() const override { return instance_.pending_control_changes() == 0; }
     std::vector<std::string> presets() const override;
     bool load_preset(std::size_t i) override;
+    bool can_bypass() const override { return true; }
+    bool bypassed() const override { return instance_.bypassed(); }
+    void set_bypassed(bool bypassed) override { instance_.set_bypassed(bypassed); }
 
     host::PluginInstance& instance() const { return instance_; }
     /// Why the last refused call failed; empty when none has.

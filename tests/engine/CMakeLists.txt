@@ -4,7 +4,7 @@ find_package(nlohmann_json 3 REQUIRED)
 
 add_executable(duet_test_session session_test.cpp)
 target_link_libraries(duet_test_session PRIVATE duet_session duet_test_support duet_warnings
-                      GTest::gtest_main)
+                      nlohmann_json::nlohmann_json GTest::gtest_main)
 gtest_discover_tests(duet_test_session DISCOVERY_TIMEOUT 30 PROPERTIES LABELS "engine")
 
 add_executable(duet_test_engine_jack synth_client_test.cpp server_test.cpp rehearsal_test.cpp

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -24,7 +25,8 @@ Session example() {
     s.plugins.push_back({"http://duet-music.org/plugins/robot",
                          "Duet Robot",
                          {{"mode", 2.0f}},
-                         "<urn:duet:state> <urn:host> \"10.0.0.7\" .\n"});
+                         "<urn:duet:state> <urn:host> \"10.0.0.7\" .\n",
+                         true});
     s.connections = {{"Duet Player:midi_out", "Duet Accompanist:melody_in"},
                      {"Duet Accompanist:chords_out", "system:playback_1"}};
     s.player = {true, "Duet Player", "melodies/ode.mid", 0.15, 6.0, 0.02, 42};
@@ -154,6 +156,24 @@ TEST_F(SessionFiles, AMistypedFieldIsNamedWithWhatWasFound) {
               "robot.mode: 'arm' is not simulation, emulator or robot");
     EXPECT_EQ(refusal(edited("\"source\": \"Duet Player:midi_out\"", "\"source\": \"midi_out\"")),
               "connections[0].source: 'midi_out' is not a full port name (client:port)");
+}
+
+TEST_F(SessionFiles, ABypassedPluginRoundTripsAndAnOlderFileHasNone) {
+    const Session s = example();
+    ASSERT_TRUE(s.plugins[1].bypassed);
+    EXPECT_TRUE(Session::parse(s.dump(), "bypassed").plugins[1].bypassed);
+    EXPECT_FALSE(Session::parse(s.dump(), "bypassed").plugins[0].bypassed);
+    // Written before the field existed: not bypassed.
+    nlohmann::json document = nlohmann::json::parse(s.dump());
+    for (auto& plugin : document.at("plugins"))
+        plugin.erase("bypassed");
+    const std::string older = document.dump();
+    ASSERT_EQ(older.find("bypassed"), std::string::npos) << older;
+    const Session parsed = Session::parse(older, "older");
+    EXPECT_FALSE(parsed.plugins[0].bypassed);
+    EXPECT_FALSE(parsed.plugins[1].bypassed);
+    EXPECT_EQ(refusal(edited("\"bypassed\": true", "\"bypassed\": 1")),
+              "plugins[1].bypassed: expected true or false, found a number");
 }
 
 TEST_F(SessionFiles, AMissingFieldIsNamed) {

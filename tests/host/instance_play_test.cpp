@@ -116,5 +116,41 @@ TEST_F(HostedAccompanist, AControlChangeChangesTheNotesThatComeOut) {
     EXPECT_EQ(played.chords, take::chords(0, 0, 12));
 }
 
+// Bypassed in the middle of a chord: the next period sends All Notes Off on every channel of each
+// MIDI output, and then nothing while the melody goes on; back, it plays again.
+TEST_F(HostedAccompanist, BypassSilencesItWithAllNotesOffAndReturning) {
+    const jack_nframes_t start = player.client().frame_time() + 48000;
+    player.start_at(start);
+    // The first chord (bar 2) sounds.
+    std::vector<jack::MidiEvent> before;
+    ASSERT_TRUE(eventually(
+        [&] {
+            for (const jack::MidiEvent& e : chords.drain())
+                before.push_back(e);
+            return before.size() >= 3;
+        },
+        30s));
+    cues.drain();
+    accompanist.set_bypassed(true);
+    EXPECT_TRUE(accompanist.bypassed());
+    const std::uint64_t ran = accompanist.periods();
+    // Wait past the next bar line (bar 3's chord would sound there) while bypassed.
+    const jack_nframes_t later = player.client().frame_time() + 2 * 96000;
+    ASSERT_TRUE(eventually(
+        [&] { return static_cast<std::int32_t>(player.client().frame_time() - later) >= 0; }, 30s));
+    EXPECT_EQ(accompanist.periods(), ran) << "a bypassed plugin does not run";
+    for (jack::MidiRecorder* output : {&chords, &cues}) {
+        const std::vector<jack::MidiEvent> silenced = output->drain();
+        ASSERT_EQ(silenced.size(), 16u) << "All Notes Off on 16 channels, once";
+        for (std::size_t ch = 0; ch < 16; ++ch) {
+            EXPECT_EQ(silenced[ch].bytes[0], 0xB0 | ch);
+            EXPECT_EQ(silenced[ch].bytes[1], 123);
+            EXPECT_EQ(silenced[ch].frame, silenced[0].frame);
+        }
+    }
+    accompanist.set_bypassed(false);
+    EXPECT_TRUE(eventually([&] { return accompanist.periods() > ran; }));
+}
+
 } // namespace
 } // namespace duet::host::test

@@ -49,6 +49,10 @@ public:
         return true;
     }
 
+    bool can_bypass() const override { return bypassable; }
+    bool bypassed() const override { return bypass; }
+    void set_bypassed(bool on) override { bypass = on; }
+
     /// The value of port `symbol` (what the plugin would hold, or write for an output).
     float value(const std::string& symbol) const { return control(index(symbol)); }
     void write(const std::string& symbol, float value) { values_[index(symbol)] = value; }
@@ -63,6 +67,8 @@ public:
 
     std::vector<std::pair<std::string, float>> sets; ///< every accepted set_control, in order
     bool refuse = false;                             ///< refuse every change
+    bool bypassable = false;                         ///< whether it offers bypass
+    bool bypass = false;                             ///< whether it is bypassed
     bool applied = true;                             ///< what changes_applied() says
 
 private:

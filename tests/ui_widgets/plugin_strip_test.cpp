@@ -123,6 +123,27 @@ TEST(PluginStrip, BuildsTheRobotsWidgetsFromItsPorts) {
     save_snapshot(strip, "strip_robot");
 }
 
+TEST(PluginStrip, TheTitlesCheckBoxBypassesThePlugin) {
+    FakeSurface plain(controls_of(accompanist_uri));
+    EXPECT_FALSE(PluginStrip(plain).isCheckable()) << "a surface without bypass has no check box";
+
+    FakeSurface surface(controls_of(accompanist_uri));
+    surface.bypassable = true;
+    PluginStrip strip(surface);
+    ASSERT_TRUE(strip.isCheckable());
+    EXPECT_TRUE(strip.isChecked());
+    strip.setChecked(false);
+    EXPECT_TRUE(surface.bypass);
+    EXPECT_FALSE(strip.control_widget("tempo")->isEnabled()) << "a bypassed plugin's controls grey";
+    strip.setChecked(true);
+    EXPECT_FALSE(surface.bypass);
+    // Bypassed elsewhere (a session opened): the strip shows it at the next refresh.
+    surface.bypass = true;
+    strip.refresh();
+    EXPECT_FALSE(strip.isChecked());
+    EXPECT_TRUE(surface.bypass);
+}
+
 TEST(PluginStrip, MovingAWidgetSetsItsControl) {
     FakeSurface surface(controls_of(accompanist_uri));
     PluginStrip strip(surface);

@@ -202,6 +202,8 @@ TEST_F(MainWindowTest, ASavedSessionOpensAgainAsItWas) {
             qobject_cast<QComboBox*>(strip(window, "Duet Accompanist")->control_widget("model"));
         model->setCurrentIndex(1);
         emit model->activated(1);
+        strip(window, "Duet Meter")->setChecked(false); // bypassed
+        EXPECT_TRUE(window.rehearsal()->meter()->bypassed());
         // Connections are in the graph after a moment.
         ASSERT_TRUE(
             eventually_shown([&] { return window.rehearsal()->connections().size() >= 5; }));
@@ -215,11 +217,15 @@ TEST_F(MainWindowTest, ASavedSessionOpensAgainAsItWas) {
     }
     EXPECT_EQ(saved.plugins.at(0).controls.at("octave"), 5.0f);
     EXPECT_EQ(saved.plugins.at(0).controls.at("model"), 1.0f);
+    EXPECT_TRUE(saved.plugins.at(2).bypassed);
+    EXPECT_FALSE(saved.plugins.at(0).bypassed);
 
     MainWindow window(window_options());
     ASSERT_EQ(window.open_file(file), QString());
     EXPECT_EQ(window.current_file(), file);
     EXPECT_EQ(window.rehearsal()->accompanist()->control("octave"), 5.0f);
+    EXPECT_TRUE(window.rehearsal()->meter()->bypassed());
+    EXPECT_FALSE(strip(window, "Duet Meter")->isChecked());
     EXPECT_EQ(qobject_cast<QSpinBox*>(strip(window, "Duet Accompanist")->control_widget("octave"))
                   ->value(),
               5);

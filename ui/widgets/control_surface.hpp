@@ -64,6 +64,12 @@ public:
     virtual std::vector<std::string> presets() const { return {}; }
     virtual bool load_preset(std::size_t /*i*/) { return false; }
 
+    /// Bypass: whether the surface can bypass the plugin (the host stops running it and silences
+    /// its outputs), whether it is bypassed, and asking for it.
+    virtual bool can_bypass() const { return false; }
+    virtual bool bypassed() const { return false; }
+    virtual void set_bypassed(bool /*bypassed*/) {}
+
     /// The port of symbol `symbol`, or nullptr.
     const ControlPort* find(std::string_view symbol) const;
 };

@@ -63,6 +63,13 @@ bool same(float a, float b) {
 PluginStrip::PluginStrip(ControlSurface& surface, QWidget* parent)
     : QGroupBox(QString::fromStdString(surface.name()), parent), surface_(surface) {
     setObjectName(QStringLiteral("PluginStrip"));
+    if (surface_.can_bypass()) {
+        // The title's check box: on, the plugin runs; off, it is bypassed (its controls grey).
+        setCheckable(true);
+        setChecked(!surface_.bypassed());
+        setToolTip(tr("Untick to bypass the plugin"));
+        connect(this, &QGroupBox::toggled, this, [this](bool on) { surface_.set_bypassed(!on); });
+    }
     auto* form = new QFormLayout(this);
     form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
 
@@ -244,6 +251,10 @@ void PluginStrip::show_output(Row& row, float value) {
 }
 
 void PluginStrip::refresh() {
+    if (isCheckable() && isChecked() == surface_.bypassed()) {
+        const QSignalBlocker quiet(this); // bypassed elsewhere (a session): show it
+        setChecked(!surface_.bypassed());
+    }
     for (Row& row : rows_) {
         const float value = surface_.control(row.port.index);
         if (row.port.output) {

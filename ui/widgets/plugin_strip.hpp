@@ -23,8 +23,8 @@ namespace duet::ui {
 /// Moving a widget calls set_control() at once. refresh() (the window calls it from a timer,
 /// about 30 times a second) reads the outputs, drops a pulsed trigger once its rise reached the
 /// plugin, and shows input values changed elsewhere (a preset, a session, another widget), except
-/// on a slider being dragged. Nothing blocks. There is no bypass switch: the host runs plugins
-/// without one, and the project's plugins have no lv2:enabled port.
+/// on a slider being dragged. Nothing blocks. When the surface can bypass the plugin, the title
+/// carries a check box: unticked, the plugin is bypassed (and its controls are greyed).
 ///
 /// The surface must outlive the strip.
 class PluginStrip : public QGroupBox {
