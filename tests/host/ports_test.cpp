@@ -22,13 +22,15 @@ protected:
 };
 
 TEST_F(AccompanistPorts, AreDescribedByIndex) {
-    ASSERT_EQ(ports.size(), 22u);
+    ASSERT_EQ(ports.size(), 23u);
     for (std::uint32_t i = 0; i < ports.size(); ++i)
         EXPECT_EQ(ports[i].index, i);
     EXPECT_EQ(ports[0].symbol, "melody_in");
     EXPECT_EQ(ports[1].symbol, "chords_out");
     EXPECT_EQ(ports[2].symbol, "cue_out");
     EXPECT_EQ(ports[21].symbol, "lstm_loaded");
+    EXPECT_EQ(ports[22].symbol, "reset");
+    EXPECT_TRUE(ports[22].is_input());
 }
 
 TEST_F(AccompanistPorts, MidiSequencesAreAtomPortsThatSupportMidi) {

@@ -78,7 +78,10 @@ protected:
 
     // One playback as the recorder saw it, with what the clients and the server counted meanwhile.
     struct Take {
-        std::vector<MidiEvent> recorded;
+        std::vector<MidiEvent> recorded; ///< the sequence's events (the releases left out)
+        /// Note-offs the player wrote first when it restarted: one per note-on of the previous
+        /// playback, which left them sounding (the table has no note-offs of its own).
+        std::vector<MidiEvent> released;
         jack_nframes_t start = 0;
         std::size_t xruns = 0;
         std::size_t late = 0;
@@ -109,7 +112,8 @@ protected:
         }));
         Take take;
         take.start = player.start_frame().value_or(0);
-        take.recorded = recorder.drain();
+        for (const MidiEvent& e : recorder.drain())
+            ((e.bytes[0] & 0xF0) == 0x80 ? take.released : take.recorded).push_back(e);
         take.xruns = recorder.client().xruns() - xruns;
         take.late = player.late_events() - late;
         take.dropped = player.dropped_events() - dropped;
@@ -189,6 +193,11 @@ TEST_F(MidiTiming, PlayingAgainRestartsTheSequenceFromTheNewStart) {
     // The second take began after the first had ended, and its events follow its own start.
     EXPECT_GT(static_cast<std::int32_t>(again.start - (first.start + offsets.back())), 0);
     expect_on_schedule(again);
+    // The first left its 40 note-ons sounding: the restart released them at its first frame.
+    EXPECT_TRUE(first.released.empty());
+    ASSERT_EQ(again.released.size(), 40u);
+    for (const MidiEvent& off : again.released)
+        EXPECT_EQ(off.frame, again.start);
 }
 
 TEST_F(MidiTiming, AStartAlreadyPastPlaysEveryDueEventAtOnceAndCountsItLate) {

@@ -30,5 +30,5 @@ if(DUET_XVFB_RUN)
                      "--gtest_filter=MainWindowTest.AMelodyPlayedMovesTheChordLaneTheMetersAndThePianoRoll")
     set_tests_properties(window_under_xvfb PROPERTIES LABELS "integration" RUN_SERIAL TRUE
                          TIMEOUT 300
-                         ENVIRONMENT "LV2_PATH=${DUET_LV2_BUILD_DIR};QT_QPA_PLATFORM=xcb")
+                         ENVIRONMENT "LV2_PATH=${DUET_LV2_BUILD_DIR};QT_QPA_PLATFORM=xcb;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/xcb.supp")
 endif()
