@@ -56,6 +56,8 @@ public:
     /// Ends the take; last_take() then holds it.
     void stop_recording();
     bool recording() const { return recording_; }
+    /// Whether there is a take to export: one in progress or one taken (cheap, unlike take()).
+    bool has_take() const { return recording_ || last_take_.has_value(); }
     /// The take in progress (while recording) or the last one taken; nullopt before any.
     std::optional<RecordedTake> take();
     /// Writes take() into `dir` (write_take: MIDI, JSON, WAV). Throws std::logic_error when there

@@ -194,25 +194,7 @@ void PluginInstance::register_jack_ports() {
     }
 }
 
-void PluginInstance::skip_period(jack_nframes_t frames) noexcept {
-    for (const PortInfo& port : ports_) {
-        const std::optional<jack::Port>& jack_port = jack_ports_[port.index];
-        if (!jack_port || !port.is_output())
-            continue;
-        void* buffer = jack_port->buffer(frames);
-        if (buffer == nullptr)
-            continue;
-        if (port.kind == PortKind::atom)
-            jack_midi_clear_buffer(buffer);
-        else
-            std::memset(buffer, 0, sizeof(float) * frames);
-    }
-    skipped_.fetch_add(1, std::memory_order_relaxed);
-}
-
-void PluginInstance::bypass_period(jack_nframes_t frames) noexcept {
-    while (const std::optional<ControlChange> change = controls_.try_pop())
-        control_values_[change->index] = change->value;
+void PluginInstance::silence_outputs(jack_nframes_t frames, bool all_notes_off) noexcept {
     for (const PortInfo& port : ports_) {
         const std::optional<jack::Port>& jack_port = jack_ports_[port.index];
         if (!jack_port || !port.is_output())
@@ -225,14 +207,25 @@ void PluginInstance::bypass_period(jack_nframes_t frames) noexcept {
             continue;
         }
         jack_midi_clear_buffer(buffer);
-        if (bypassing_ || !port.midi)
+        if (!all_notes_off || !port.midi)
             continue;
         for (std::uint8_t channel = 0; channel < 16; ++channel) {
-            const std::uint8_t all_notes_off[3] = {static_cast<std::uint8_t>(0xB0 | channel), 123,
-                                                   0};
-            jack_midi_event_write(buffer, 0, all_notes_off, sizeof all_notes_off);
+            const std::uint8_t message[3] = {static_cast<std::uint8_t>(0xB0 | channel), 123, 0};
+            jack_midi_event_write(buffer, 0, message, sizeof message);
         }
     }
+}
+
+void PluginInstance::skip_period(jack_nframes_t frames) noexcept {
+    silence_outputs(frames, false);
+    skipped_.fetch_add(1, std::memory_order_relaxed);
+}
+
+void PluginInstance::bypass_period(jack_nframes_t frames) noexcept {
+    while (const std::optional<ControlChange> change = controls_.try_pop())
+        control_values_[change->index] = change->value;
+    // All Notes Off in the first bypassed period only.
+    silence_outputs(frames, !bypassing_);
     bypassing_ = true;
 }
 

@@ -181,6 +181,9 @@ private:
     };
 
     void process(jack_nframes_t frames) noexcept override;
+    /// Empties the output ports' buffers (MIDI cleared, audio zeroed); with `all_notes_off`, each
+    /// MIDI output then carries All Notes Off (CC 123) on its 16 channels.
+    void silence_outputs(jack_nframes_t frames, bool all_notes_off) noexcept;
     void skip_period(jack_nframes_t frames) noexcept;
     void bypass_period(jack_nframes_t frames) noexcept;
     static int on_buffer_size(jack_nframes_t frames, void* self) noexcept;

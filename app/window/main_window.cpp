@@ -316,9 +316,11 @@ void MainWindow::check_dirty() {
     if (!baseline_) {
         if (std::chrono::steady_clock::now() - opened_at_ < std::chrono::seconds(1))
             return;
-        baseline_ = r->capture();
+        baseline_ = r->capture(); // what was opened: nothing differs from it yet
+        dirty_ = false;
+    } else {
+        dirty_ = !(r->capture() == *baseline_);
     }
-    dirty_ = !(r->capture() == *baseline_);
     update_title();
 }
 
@@ -667,7 +669,7 @@ void MainWindow::update_actions() {
     stop_->setEnabled(player && transport_->playing());
     reset_->setEnabled(open && rehearsal()->accompanist() != nullptr);
     record_->setEnabled(open && transport_ && transport_->can_record());
-    export_->setEnabled(open && transport_ && (transport_->recording() || transport_->take()));
+    export_->setEnabled(open && transport_ && transport_->has_take());
     save_->setEnabled(supervisor_ != nullptr);
     save_as_->setEnabled(supervisor_ != nullptr && !options_.session_managed);
 }
