@@ -1,7 +1,7 @@
 # libduet_core: MIDI files, music, model, accompaniment, metrics, data, robot, RTDE.
 # No Qt, no JACK, no LV2 here. Each module is a folder and a namespace duet::<module>.
 
-set(DUET_CORE_MODULES midi music audio score rt accompany metrics data model robot rtde arm)
+set(DUET_CORE_MODULES midi music audio score rt accompany metrics data model robot rtde arm judge)
 set(DUET_CORE_MODULES ${DUET_CORE_MODULES} PARENT_SCOPE) # tests/ mirrors these
 set(duet_core_sources)
 foreach(module IN LISTS DUET_CORE_MODULES)

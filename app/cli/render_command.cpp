@@ -21,8 +21,10 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
 namespace duet::cli {
@@ -51,6 +53,10 @@ accompanist:
                           without it the decision is at the bar line and the chord sounds lead late
   --key KEY               the melody's key, e.g. C, G, F#m, or auto (default C)
   --strokes N             paper (default: D from the pitch variation), 1, 2 or 4
+  --harmony MODE          listen (default: each stroke re-chosen from the bar heard so far, a
+                          clash corrected) or bar (the paper: the bar-line chord on every stroke)
+  --downbeat-window S     the downbeat stroke may wait S seconds (0..0.04) for the human's
+                          downbeat note (default 0)
   --octave N              octave of the chords' root, MIDI numbering (default 3: C3 = 48)
   --velocity N            chord velocity 1..127, or 0 to follow the melody (default 80)
   --phrase-end BARS       a silence this long ends the phrase (default 2)
@@ -105,6 +111,11 @@ accompany::Settings settings_from(const Args& args, double melody_bpm) {
         s.strokes = std::stoi(strokes);
     else
         throw UsageError("--strokes: paper, 1, 2 or 4, not '" + strokes + "'");
+    const std::string harmony = args.value_or("--harmony", "listen");
+    if (harmony != "listen" && harmony != "bar")
+        throw UsageError("--harmony: listen or bar, not '" + harmony + "'");
+    s.harmony = harmony == "listen" ? accompany::Harmony::listen : accompany::Harmony::bar;
+    s.downbeat_window = args.number_or("--downbeat-window", 0.0, 0.0, 0.04);
     s.octave = static_cast<int>(args.number_or("--octave", 3, 1, 7));
     s.velocity = static_cast<int>(args.number_or("--velocity", 80, 0, 127));
     s.phrase_end_bars = args.number_or("--phrase-end", 2, 0.5, 16);
@@ -131,13 +142,27 @@ json probabilities_json(const model::ChordProbabilities& p) {
     return out;
 }
 
-/// The onsets of the chord strokes (first note-on of each distinct frame), in seconds.
-std::vector<double> stroke_onsets(const std::vector<midi::Note>& chords) {
-    std::vector<double> onsets;
-    for (const auto& n : chords)
-        if (onsets.empty() || n.on > onsets.back() + 1e-9)
-            onsets.push_back(n.on);
-    return onsets;
+/// A stroke that sounded: its onset (the first note-on of a distinct frame), s, and its keys.
+struct Struck {
+    double time = 0.0;
+    std::vector<int> keys;
+    /// The chord they make in C, the model's key, from `key` (none: not one of the seven).
+    std::optional<music::Chord> chord(const music::Key& key) const {
+        if (keys.size() != 3)
+            return std::nullopt;
+        const int shift = key.shift_to_c();
+        return music::chord_from_pitch_classes(keys[0] + shift, keys[1] + shift, keys[2] + shift);
+    }
+};
+
+std::vector<Struck> struck_chords(const std::vector<midi::Note>& chords) {
+    std::vector<Struck> out;
+    for (const auto& n : chords) {
+        if (out.empty() || n.on > out.back().time + 1e-9)
+            out.push_back({n.on, {}});
+        out.back().keys.push_back(n.pitch);
+    }
+    return out;
 }
 
 int render(std::span<char* const> argv) {
@@ -155,6 +180,8 @@ int render(std::span<char* const> argv) {
                      "--lead",
                      "--key",
                      "--strokes",
+                     "--harmony",
+                     "--downbeat-window",
                      "--phrase-end",
                      "--period",
                      "--drift",
@@ -213,17 +240,30 @@ int render(std::span<char* const> argv) {
                 std::string(accompany::name(settings.decision)).c_str(), settings.lead);
     std::printf(" bar  melody tokens (previous bar)             tau  CK  chord   BPM\n");
 
-    // Per bar, with the strokes that actually sounded (taken in order from the chord stream).
-    const std::vector<double> onsets = stroke_onsets(chords);
-    std::size_t next_onset = 0;
+    // Per bar, with the strokes that actually sounded between its bar line and the next (the
+    // chords listening re-chose, and its corrections, among them).
+    const std::vector<Struck> struck = struck_chords(chords);
     json bars = json::array();
     std::vector<double> bar_lines = {human.front().on};
-    for (const auto& r : run.reports) {
-        bar_lines.push_back(static_cast<double>(r.bar_line) / sample_rate);
+    for (std::size_t i = 0; i < run.reports.size(); ++i) {
+        const auto& r = run.reports[i];
+        const double line = static_cast<double>(r.bar_line) / sample_rate;
+        const double next_line =
+            i + 1 < run.reports.size()
+                ? static_cast<double>(run.reports[i + 1].bar_line) / sample_rate
+                : std::numeric_limits<double>::infinity();
+        bar_lines.push_back(line);
         json strokes = json::array();
-        if (r.played)
-            for (int k = 0; k < r.strokes && next_onset < onsets.size(); ++k)
-                strokes.push_back(onsets[next_onset++]);
+        json struck_in_bar = json::array();
+        // A stroke within 50 ms before its bar line (the human's early downbeat) belongs to it.
+        for (const Struck& k : struck)
+            if (k.time >= line - 0.05 && k.time < next_line - 0.05) {
+                strokes.push_back(k.time);
+                const auto chord = k.chord(r.key);
+                struck_in_bar.push_back(
+                    {{"time", k.time},
+                     {"chord", chord ? json(std::string(music::name(*chord))) : json(nullptr)}});
+            }
         json tokens = json::array();
         std::string shown;
         for (const auto t : r.tokens) {
@@ -245,6 +285,7 @@ int render(std::span<char* const> argv) {
              {"pitch_variation", r.pitch_variation},
              {"strokes", r.played ? r.strokes : 0},
              {"stroke_times", strokes},
+             {"struck", struck_in_bar},
              {"velocity", r.velocity},
              {"bpm", r.bpm},
              {"bar_line", static_cast<double>(r.bar_line) / sample_rate},
@@ -303,6 +344,8 @@ int render(std::span<char* const> argv) {
           {"octave", settings.octave},
           {"velocity", settings.velocity},
           {"strokes", settings.strokes == 0 ? json("paper") : json(settings.strokes)},
+          {"harmony", std::string(accompany::name(settings.harmony))},
+          {"downbeat_window", settings.downbeat_window},
           {"phrase_end_bars", settings.phrase_end_bars},
           {"sample_rate", sample_rate},
           {"period", period}}},

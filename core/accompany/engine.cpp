@@ -145,6 +145,13 @@ void Engine::handle(const midi::MidiEvent& event, std::int64_t frame) noexcept {
         melody_.note_on(pitch, velocity, time);
         last_activity_ = time;
         last_onset_ = time;
+        if (settings_.harmony == Harmony::listen && settings_.downbeat_window > 0.0 &&
+            stroke_count_ > 0 && !strokes_[0].committed && strokes_[0].step == 0 &&
+            downbeat_onset_ == -kNoTime &&
+            time >= tracker_.time_of(strokes_[0].beats) - settings_.tolerance) {
+            downbeat_onset_ = time;
+            downbeat_token_ = music::encode_pitch(pitch + key_.shift_to_c());
+        }
     } else if (type == 0x80 || type == 0x90) {
         if (melody_.note_off(pitch, time) && running_)
             last_activity_ = time;
@@ -169,7 +176,13 @@ void Engine::start_phrase(double time) noexcept {
     last_played_.reset();
     current_strokes_ = 0;
     stroke_count_ = 0;
+    strokes_bar_ = 0;
+    bar_corrections_ = 0;
     holding_ = false;
+    held_chord_.reset();
+    downbeat_onset_ = -kNoTime;
+    chooser_.reset();
+    heard_tokens_ = {};
     template_.reset(std::nullopt);
     if (lstm_ != nullptr)
         lstm_->reset(std::nullopt);
@@ -183,6 +196,7 @@ void Engine::end_phrase(std::int64_t frame) noexcept {
     decided_ = false;
     stroke_count_ = 0;
     holding_ = false;
+    held_chord_.reset();
     current_chord_.reset();
 }
 
@@ -201,7 +215,12 @@ double Engine::decision_time() const noexcept {
 
 double Engine::stroke_commit_time(std::size_t index) const noexcept {
     const PlannedStroke& s = strokes_[index];
-    return std::max(tracker_.time_of(s.beats) - settings_.lead, decided_at_);
+    const double due = std::max(tracker_.time_of(s.beats) - settings_.lead, decided_at_);
+    if (s.step != 0 || settings_.harmony != Harmony::listen || !(settings_.downbeat_window > 0.0))
+        return due;
+    // The downbeat waits for the human's downbeat note, at most the window.
+    return downbeat_onset_ != -kNoTime ? std::max(due, downbeat_onset_)
+                                       : due + settings_.downbeat_window;
 }
 
 void Engine::advance_to(std::int64_t frame) noexcept {
@@ -263,13 +282,61 @@ music::BarTokens Engine::tokens_of(int bar, double close_at) noexcept {
 
 void Engine::finish_step(double time) noexcept {
     const int step = steps_done_++;
-    if (template_.steps() > step)
-        return; // an anticipated decision already filled the bar
-    const music::BarTokens tokens = tokens_of(bar_, time);
-    pushed_[static_cast<std::size_t>(step)] = tokens[static_cast<std::size_t>(step)];
-    template_.push(tokens[static_cast<std::size_t>(step)]);
+    const bool listen = settings_.harmony == Harmony::listen;
+    const bool anticipated = template_.steps() > step; // a decision already filled the bar
+    if (anticipated && !listen)
+        return;
+    const music::Token token = tokens_of(bar_, time)[static_cast<std::size_t>(step)];
+    if (listen) {
+        heard_tokens_[static_cast<std::size_t>(step)] = token;
+        chooser_.hear(token);
+        if (step + 1 < music::kStepsPerBar)
+            chooser_.enter(step + 1);
+        consider_correction(time);
+    }
+    if (anticipated)
+        return;
+    pushed_[static_cast<std::size_t>(step)] = token;
+    template_.push(token);
     if (lstm_ != nullptr)
-        lstm_->push(tokens[static_cast<std::size_t>(step)]);
+        lstm_->push(token);
+}
+
+void Engine::consider_correction(double now) noexcept {
+    if (!holding_ || !held_chord_ || strokes_bar_ != bar_ || bar_corrections_ >= kMaxCorrections ||
+        stroke_count_ >= static_cast<int>(kMaxStrokes))
+        return;
+    // The first step from the next one on whose commit the lead still allows.
+    int step = steps_done_;
+    double beats = 0.0;
+    for (;; ++step) {
+        if (step > kLastCorrectionStep)
+            return;
+        beats = bar_start_beats(bar_) + step * step_beats();
+        if (tracker_.time_of(beats) - settings_.lead >= now - 1e-9)
+            break;
+    }
+    if (chooser_.choose(held_chord_, step - chooser_.step()) == *held_chord_)
+        return;
+    // A stroke still to come at or before it is re-chosen anyway.
+    std::size_t at = 0;
+    while (at < static_cast<std::size_t>(stroke_count_) &&
+           (strokes_[at].committed || strokes_[at].beats < beats)) {
+        ++at;
+    }
+    for (std::size_t i = 0; i < static_cast<std::size_t>(stroke_count_); ++i)
+        if (!strokes_[i].committed && strokes_[i].beats <= beats + 1e-9)
+            return;
+    for (std::size_t i = static_cast<std::size_t>(stroke_count_); i > at; --i)
+        strokes_[i] = strokes_[i - 1];
+    PlannedStroke& s = strokes_[at];
+    s.beats = beats;
+    s.bar_end = bar_start_beats(bar_ + 1);
+    s.step = step;
+    s.correction = true;
+    s.committed = false;
+    ++stroke_count_;
+    ++bar_corrections_;
 }
 
 void Engine::decide(std::int64_t frame) noexcept {
@@ -292,10 +359,15 @@ void Engine::decide(std::int64_t frame) noexcept {
     }
     model::ChordModel& m = active_model();
     r.used_lstm = &m == lstm_;
+    if (settings_.harmony == Harmony::listen)
+        chooser_.expect_next_bar(memory_.recall_after(pushed_));
     r.tokens = pushed_;
     r.played = !is_rest_bar(pushed_);
     r.probabilities = m.probabilities();
-    r.chord = m.chord();
+    r.chord =
+        settings_.harmony == Harmony::listen
+            ? chooser_.choose(sounding(), music::kStepsPerBar - chooser_.step(), &r.probabilities)
+            : m.chord();
     r.key = key_;
     r.keys = voiced(r.chord, settings_.octave, key_);
     r.pitch_variation = music::pitch_variation(pushed_);
@@ -315,13 +387,17 @@ void Engine::decide(std::int64_t frame) noexcept {
 
     // Plan the strokes of the next bar (committed later, each `lead` before it sounds).
     stroke_count_ = 0;
+    strokes_bar_ = bar_ + 1;
+    bar_corrections_ = 0;
+    downbeat_onset_ = -kNoTime;
     if (r.played) {
         const music::StrokeSteps steps = music::stroke_steps(r.strokes);
         for (int i = 0; i < steps.count; ++i) {
             PlannedStroke& s = strokes_[static_cast<std::size_t>(i)];
-            s.beats =
-                bar_start_beats(bar_ + 1) + steps.step[static_cast<std::size_t>(i)] * step_beats();
+            s.step = steps.step[static_cast<std::size_t>(i)];
+            s.beats = bar_start_beats(bar_ + 1) + s.step * step_beats();
             s.bar_end = bar_start_beats(bar_ + 2);
+            s.correction = false;
             s.committed = false;
             r.stroke_frames[static_cast<std::size_t>(i)] =
                 frame_at(std::max(tracker_.time_of(s.beats), decided_at_ + settings_.lead));
@@ -338,6 +414,7 @@ void Engine::decide(std::int64_t frame) noexcept {
                                         std::max(frame, release - frame_at(settings_.lead)));
         }
         holding_ = false;
+        held_chord_.reset();
     }
 
     // The key for the next bar's tokens, when it is estimated.
@@ -350,9 +427,30 @@ void Engine::decide(std::int64_t frame) noexcept {
         ++reports_dropped_;
 }
 
+music::Chord Engine::stroke_chord(std::size_t index) const noexcept {
+    if (settings_.harmony != Harmony::listen)
+        return next_.chord;
+    const PlannedStroke& s = strokes_[index];
+    const music::Token also =
+        index == 0 && downbeat_onset_ != -kNoTime ? downbeat_token_ : music::kRest;
+    // Steps from what the chooser has reached to the stroke's step (committed `lead` early).
+    const int ahead = (strokes_bar_ - bar_) * music::kStepsPerBar + s.step - chooser_.step();
+    return chooser_.choose(sounding(), std::max(ahead, 0),
+                           strokes_bar_ > bar_ ? &next_.probabilities : nullptr, also);
+}
+
 void Engine::commit_stroke(std::size_t index, std::int64_t frame) noexcept {
     PlannedStroke& s = strokes_[index];
     s.committed = true;
+    const music::Chord chord = stroke_chord(index);
+    if (s.correction && holding_ && held_chord_ == chord)
+        return; // what was heard since no longer calls for it
+    if (holding_ && held_chord_ && *held_chord_ != chord && index > 0)
+        ++rechosen_;
+    if (s.correction)
+        ++corrections_total_;
+    const std::array<std::uint8_t, 3> keys =
+        chord == next_.chord ? next_.keys : voiced(chord, settings_.octave, next_.key);
     const std::int64_t lead = frame_at(settings_.lead);
     const std::int64_t sound = std::max(frame_at(tracker_.time_of(s.beats)), frame + lead);
     // Until the next stroke is committed, the notes last to the next stroke's step, or the bar's
@@ -369,16 +467,23 @@ void Engine::commit_stroke(std::size_t index, std::int64_t frame) noexcept {
         }
     }
     const auto channel = static_cast<std::uint8_t>(settings_.channel);
-    for (const std::uint8_t key : next_.keys) {
+    for (const std::uint8_t key : keys) {
         chord_stream_.schedule_note(sound, sound + interval - gap, channel, key, next_.velocity);
         cue_stream_.schedule_note(frame, frame + interval - gap, channel, key, next_.velocity);
     }
-    held_keys_ = next_.keys;
+    held_keys_ = keys;
     held_channel_ = channel;
     holding_ = true;
+    held_chord_ = chord;
+    if (strokes_bar_ == bar_)
+        current_chord_ = chord;
 }
 
 void Engine::start_next_bar() noexcept {
+    if (settings_.harmony == Harmony::listen) {
+        memory_.remember(heard_tokens_, bar_ == 1);
+        heard_tokens_ = {};
+    }
     ++bar_;
     steps_done_ = 0;
     decided_ = false;
@@ -390,6 +495,8 @@ void Engine::start_next_bar() noexcept {
         current_chord_.reset();
     }
     current_strokes_ = next_.strokes;
+    if (settings_.harmony == Harmony::listen)
+        chooser_.enter(0, next_.played ? &next_.probabilities : nullptr);
     template_.reset(last_played_);
     if (lstm_ != nullptr)
         lstm_->reset(last_played_);

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "accompany/bar_memory.hpp"
+#include "accompany/chord_chooser.hpp"
 #include "accompany/key_estimator.hpp"
 #include "accompany/melody_buffer.hpp"
 #include "accompany/output_stream.hpp"
@@ -25,7 +27,7 @@ struct BarReport {
     std::int64_t bar_line = 0;          ///< the predicted frame of the bar's first beat
     double bpm = 0.0;                   ///< tracked tempo at the decision
     bool played = false;                ///< false: the previous bar was silent, the bar rests
-    music::Chord chord{};               ///< in C (the model's key)
+    music::Chord chord{};               ///< in C (the model's key): the downbeat's chord
     std::array<std::uint8_t, 3> keys{}; ///< the voiced MIDI keys, in the melody's key
     music::Key key{};                   ///< the key used to transpose
     model::ChordProbabilities probabilities{};
@@ -42,7 +44,8 @@ struct BarReport {
 struct Status {
     int bar = 0;                       ///< the human's current bar, 1-based; 0 when no phrase runs
     double bpm = 0.0;                  ///< tracked tempo (the prior when no phrase runs)
-    std::optional<music::Chord> chord; ///< the chord of the current bar, if one plays
+    std::optional<music::Chord> chord; ///< the chord of the current bar, if one plays (the last
+                                       ///< one struck: re-chosen strokes change it)
     std::optional<music::Chord> next_chord; ///< the current best guess for the next bar
     int strokes = 0;                        ///< CK of the current bar
     music::Key key{};                       ///< key in use
@@ -61,7 +64,16 @@ struct Status {
 /// out then and the chord `lead` later) or `lead` before it from the bar so far, the unheard steps
 /// holding what sounds (DecisionMode::anticipate: cue `lead` early, chord on the bar line). The
 /// bar gets CK strokes, each placed at its step of the tracked beat, committed `lead` before it
-/// sounds, and released `release_gap` before the next. A bar whose previous bar was silent rests;
+/// sounds, and released `release_gap` before the next. With Harmony::listen a ChordChooser hears
+/// every sixteenth of the phrase (an HMM forward filter over the chords, the model's
+/// probabilities weighing in at each bar line), the downbeat's chord and each stroke's are its
+/// choice for the stroke's step when the stroke is committed, and when what has been heard calls
+/// for another chord than the one sounding (past the chooser's hysteresis) a corrective stroke is
+/// added on the next sixteenth that the lead still allows (at most kMaxCorrections a bar, none on
+/// its last sixteenth). It also remembers the session's bars (BarMemory): when the bar just played
+/// is like one played before, the chooser expects the bar that followed it then. With a downbeat
+/// window the downbeat stroke waits up to that long for the human's
+/// downbeat note, and its chord then fits it. A bar whose previous bar was silent rests;
 /// a silence longer than phrase_end_bars ends the phrase (everything is released) and the next
 /// note-on starts a new one.
 ///
@@ -70,6 +82,10 @@ struct Status {
 class Engine {
 public:
     static constexpr std::size_t max_events_per_period = 512;
+    /// Corrective strokes a bar may add (Harmony::listen).
+    static constexpr int kMaxCorrections = 3;
+    /// The last step (0-based) of a bar on which a correction may sound: not the bar's last.
+    static constexpr int kLastCorrectionStep = 14;
 
     /// `lstm` may be null (then the template baseline decides whatever the setting says); it is
     /// borrowed and must outlive the engine. Throws std::invalid_argument for a sample rate that
@@ -105,13 +121,27 @@ public:
     [[nodiscard]] const TempoTracker& tracker() const noexcept { return tracker_; }
     [[nodiscard]] double sample_rate() const noexcept { return sample_rate_; }
 
+    /// How the listening chooser weighs the model and what it hears (Harmony::listen). Not for
+    /// the real-time thread while process() runs; the next bar uses it.
+    void set_chooser_tuning(const ChooserTuning& tuning) noexcept {
+        chooser_ = ChordChooser(tuning);
+    }
+    /// Strokes struck with another chord than the one sounding before them, within a bar (re-chosen
+    /// strokes and corrections), and corrective strokes added, since construction.
+    [[nodiscard]] std::uint64_t chords_rechosen() const noexcept { return rechosen_; }
+    [[nodiscard]] std::uint64_t corrections() const noexcept { return corrections_total_; }
+
 private:
     struct PlannedStroke {
         double beats = 0.0;   ///< score position
         double bar_end = 0.0; ///< score position of its bar's end
+        int step = 0;         ///< 0..15 within its bar
+        bool correction = false;
         bool committed = false;
     };
+    static constexpr std::size_t kMaxStrokes = 4 + kMaxCorrections;
 
+    static constexpr double kNoTime = 1.0e300;
     double seconds(std::int64_t frame) const noexcept { return frame / sample_rate_; }
     std::int64_t frame_at(double time) const noexcept;
     double step_beats() const noexcept { return phrase_bpb_ / double(music::kStepsPerBar); }
@@ -130,6 +160,14 @@ private:
     void finish_step(double time) noexcept;
     void decide(std::int64_t frame) noexcept;
     void commit_stroke(std::size_t index, std::int64_t frame) noexcept;
+    /// The chord stroke `index` strikes if committed now (Harmony::listen re-chooses it).
+    music::Chord stroke_chord(std::size_t index) const noexcept;
+    /// After a heard step: adds a corrective stroke when the chooser calls for another chord.
+    void consider_correction(double now) noexcept;
+    /// The chord the human hears now, if any.
+    std::optional<music::Chord> sounding() const noexcept {
+        return holding_ ? held_chord_ : std::optional<music::Chord>{};
+    }
     void start_next_bar() noexcept;
     double next_step_time() const noexcept;
     double decision_time() const noexcept;
@@ -169,8 +207,18 @@ private:
     int current_strokes_ = 0;
     // The next bar's plan.
     BarReport next_{};
-    std::array<PlannedStroke, 4> strokes_{};
+    std::array<PlannedStroke, kMaxStrokes> strokes_{};
     int stroke_count_ = 0;
+    int strokes_bar_ = 0; ///< the bar the planned strokes belong to
+    int bar_corrections_ = 0;
+    // Listening (Harmony::listen): the bar being played, heard so far.
+    ChordChooser chooser_;
+    BarMemory memory_;                 ///< the session's bars, across phrases
+    music::BarTokens heard_tokens_{};  ///< the bar being played, as heard
+    double downbeat_onset_ = -kNoTime; ///< the human's downbeat note-on for stroke 0, s
+    music::Token downbeat_token_ = music::kRest;
+    std::optional<music::Chord> held_chord_;
+    std::uint64_t rechosen_ = 0, corrections_total_ = 0;
     // The last committed stroke, released before the next.
     std::array<std::uint8_t, 3> held_keys_{};
     bool holding_ = false;

@@ -42,6 +42,9 @@ Settings sanitized(const Settings& s) noexcept {
     out.phrase_end_bars = finite_in(s.phrase_end_bars, d.phrase_end_bars, 0.5, 16.0);
     out.tolerance = finite_in(s.tolerance, d.tolerance, 0.0, 0.2);
     out.release_gap = finite_in(s.release_gap, d.release_gap, 0.0, 0.2);
+    if (s.harmony != Harmony::bar && s.harmony != Harmony::listen)
+        out.harmony = d.harmony;
+    out.downbeat_window = finite_in(s.downbeat_window, d.downbeat_window, 0.0, 0.04);
     return out;
 }
 
@@ -63,6 +66,10 @@ std::string_view name(ModelChoice model) noexcept {
 
 std::string_view name(DecisionMode mode) noexcept {
     return mode == DecisionMode::anticipate ? "anticipate" : "bar-line";
+}
+
+std::string_view name(Harmony harmony) noexcept {
+    return harmony == Harmony::listen ? "listen" : "bar";
 }
 
 } // namespace duet::accompany

@@ -16,6 +16,12 @@ enum class DecisionMode {
     anticipate,  ///< `lead` before the bar line, from the bar so far (cues on time)
 };
 
+/// What chord each stroke of a bar strikes.
+enum class Harmony {
+    bar,    ///< the paper: the chord decided for the bar, on every stroke
+    listen, ///< each stroke re-chosen from the bar heard so far, a clash corrected by a re-strike
+};
+
 /// Everything a musician sets on the accompanist. Out-of-range or non-finite values are brought
 /// into range by sanitized(); the ranges below are the control ports' ranges.
 struct Settings {
@@ -32,6 +38,10 @@ struct Settings {
     double phrase_end_bars = 2; ///< a silence this long (bars) ends the phrase, 0.5..16
     double tolerance = 0.03;    ///< δ_melody, s (clamped below half a step at the tempo)
     double release_gap = 0.02;  ///< s between a stroke's release and the next stroke, 0..0.2
+    Harmony harmony = Harmony::listen;
+    /// s the downbeat stroke may wait for the human's downbeat note before its chord is chosen,
+    /// 0..0.04 (listen only): the chord then fits that note, and sounds up to this much late.
+    double downbeat_window = 0.0;
 
     friend bool operator==(const Settings&, const Settings&) = default;
 };
@@ -47,5 +57,6 @@ std::optional<music::Key> key_from_code(int code) noexcept;
 
 std::string_view name(ModelChoice model) noexcept;
 std::string_view name(DecisionMode mode) noexcept;
+std::string_view name(Harmony harmony) noexcept;
 
 } // namespace duet::accompany

@@ -115,6 +115,9 @@ Song load_song(const std::filesystem::path& folder) {
         song.chords.push_back(
             {warp(chord.start), warp(chord.end), reduce_chord(chord.label, shift)});
     }
+    song.keys.reserve(keys.size());
+    for (const KeySegment& key : keys)
+        song.keys.push_back({warp(key.start), warp(key.end), key.key});
     return song;
 }
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "data/annotations.hpp"
 #include "data/chord_label.hpp"
 #include "midi/note.hpp"
 
@@ -37,6 +38,7 @@ struct Song {
     std::vector<midi::Note> piano;    ///< PIANO track (the accompaniment)
     std::vector<Bar> bars;            ///< between consecutive downbeats, in order
     std::vector<ChordSegment> chords; ///< chord_midi.txt, in order
+    std::vector<KeySegment> keys;     ///< key_audio.txt on the stretched timeline, in order
 };
 
 /// Reads and prepares one song folder: NNN.mid (NNN = the folder's name), beat_midi.txt,

@@ -54,6 +54,16 @@ std::array<int, 3> pitch_classes(Chord c) {
     return {s.root, to_pitch_class(s.root + s.third), to_pitch_class(s.root + s.fifth)};
 }
 
+unsigned pitch_class_mask(Chord c) noexcept {
+    const int i = index(c);
+    if (i < 0 || i >= kChordCount)
+        return 0;
+    unsigned mask = 0;
+    for (const int pc : pitch_classes(c)) // a valid chord: pitch_classes does not throw
+        mask |= 1U << pc;
+    return mask;
+}
+
 std::array<int, 3> voicing(Chord c, int octave) {
     const ChordSpelling& s = spelling(c);
     const int root = 12 * (octave + 1) + s.root;

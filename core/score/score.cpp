@@ -24,6 +24,8 @@ struct Parser {
     double beat = 0.0;      // position of the next note, in beats
     double bar_start = 0.0; // beat of the last bar line
     int velocity = 90;
+    int chord_bars = 0;                               // bars the `chords` lines have filled
+    std::vector<std::optional<music::Chord>> pending; // the chords of the bar being written
 
     [[noreturn]] void fail(const std::string& problem) const {
         throw ScoreError(source, line, problem);
@@ -102,6 +104,18 @@ struct Parser {
         bar_start = beat;
     }
 
+    void close_chord_bar() {
+        if (pending.empty())
+            fail("a bar of chords holds at least one chord or '-'");
+        const double length = bar_beats() / static_cast<double>(pending.size());
+        for (std::size_t i = 0; i < pending.size(); ++i) {
+            const double start = chord_bars * bar_beats() + i * length;
+            score.chords.push_back({start, start + length, pending[i]});
+        }
+        pending.clear();
+        ++chord_bars;
+    }
+
     void header(std::string_view keyword, std::string_view rest) {
         if (!score.notes.empty() || beat > 0.0)
             fail("'" + std::string(keyword) + "' must come before the first note");
@@ -139,6 +153,24 @@ struct Parser {
                                                     : std::string_view(rest).substr(first));
             return;
         }
+        if (word == "chords") {
+            while (words >> word) {
+                if (word == "|") {
+                    close_chord_bar();
+                } else if (word == "-") {
+                    pending.push_back(std::nullopt);
+                } else if (const auto chord = music::chord_from_name(word)) {
+                    pending.push_back(chord);
+                } else {
+                    fail("'" + word +
+                         "' is not a chord of the vocabulary (C Dm Em F G Am Bdim, "
+                         "or - for none)");
+                }
+                if (pending.size() > 4)
+                    fail("a bar holds at most four chords");
+            }
+            return;
+        }
         if (word == "velocity") {
             std::string value;
             words >> value;
@@ -172,7 +204,7 @@ std::string_view strip_comment(std::string_view line) {
 } // namespace
 
 Score parse(std::string_view text, const std::string& source) {
-    Parser p{source, 0, {}, 0.0, 0.0, 90};
+    Parser p{source, 0, {}, 0.0, 0.0, 90, 0, {}};
     std::size_t pos = 0;
     while (pos <= text.size()) {
         const auto end = std::min(text.find('\n', pos), text.size());
@@ -185,6 +217,10 @@ Score parse(std::string_view text, const std::string& source) {
     }
     if (p.score.notes.empty())
         throw ScoreError(source, 0, "the score has no notes");
+    if (!p.pending.empty())
+        throw ScoreError(source, p.line, "the last bar of chords has no closing '|'");
+    if (!p.score.chords.empty() && p.score.chords.back().end > p.beat + kBarTolerance)
+        throw ScoreError(source, 0, "the chords run on past the melody's last bar");
     p.score.length_beats = p.beat;
     return p.score;
 }

@@ -1,7 +1,9 @@
 #pragma once
 
 #include "midi/note.hpp"
+#include "music/chord.hpp"
 
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -30,6 +32,17 @@ public:
 /// length in beats (a number: 1, 0.5, 1.5, 3/2). `r LENGTH` is a rest. '|' is a bar check: the
 /// notes since the previous bar line must fill exactly one bar, else it is an error on that line.
 /// Notes are played legato: each lasts its full length.
+///
+/// `chords C | G | C | G C |` writes the chords a musician plays over the melody, bar by bar
+/// from the first (any number of such lines, continuing one another): a bar holds one to four
+/// chord names of the vocabulary (C Dm Em F G Am Bdim, in the score's key), sharing the bar
+/// equally, or '-' for no chord.
+struct ChordMark {
+    double start = 0.0; ///< beats
+    double end = 0.0;   ///< beats
+    std::optional<music::Chord> chord;
+};
+
 struct Score {
     std::string title;
     std::string source;
@@ -38,6 +51,7 @@ struct Score {
     int beat_unit = 4;
     std::vector<midi::Note> notes; ///< in seconds from the first beat, sorted by onset
     double length_beats = 0.0;     ///< total length including rests
+    std::vector<ChordMark> chords; ///< in order; none when the score writes no chords
 };
 
 /// Parses a score text; `source` names it in errors.

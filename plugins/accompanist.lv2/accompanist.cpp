@@ -70,6 +70,8 @@ ControlInputs Accompanist::read_controls() const noexcept {
     read(port_phrase_end_bars, c.phrase_end_bars);
     read(port_tolerance, c.tolerance);
     read(port_release_gap, c.release_gap);
+    read(port_listen, c.listen);
+    read(port_downbeat_window, c.downbeat_window);
     return c;
 }
 

@@ -54,6 +54,8 @@ inline constexpr const char* next_chord = "next_chord";
 inline constexpr const char* ck = "ck";
 inline constexpr const char* lstm_loaded = "lstm_loaded";
 inline constexpr const char* reset = "reset";
+inline constexpr const char* listen = "listen";
+inline constexpr const char* downbeat_window = "downbeat_window";
 } // namespace symbols
 
 /// Values of the `model` control.

@@ -48,6 +48,8 @@ accompany::Settings to_settings(const ControlInputs& c) noexcept {
     s.phrase_end_bars = static_cast<double>(c.phrase_end_bars);
     s.tolerance = seconds(c.tolerance);
     s.release_gap = seconds(c.release_gap);
+    s.harmony = c.listen > 0.5f ? accompany::Harmony::listen : accompany::Harmony::bar;
+    s.downbeat_window = seconds(c.downbeat_window);
     return accompany::sanitized(s);
 }
 

@@ -21,13 +21,16 @@ struct ControlInputs {
     float phrase_end_bars = 2.0f;
     float tolerance = 0.03f;
     float release_gap = 0.02f;
+    float listen = 1.0f;
+    float downbeat_window = 0.0f;
 };
 
 /// The engine settings for these control values, sanitized: integers are rounded, times in
 /// seconds taken to the microsecond (0.1f is 0.1 s, not 0.1000000015 s), a value that is not
 /// finite takes its default, the channel moves from 1..16 to 0..15, `anticipate` above 0.5
-/// selects DecisionMode::anticipate, `model` at or above 0.5 the template baseline, and a `key`
-/// outside -1..23 is automatic. Real-time safe.
+/// selects DecisionMode::anticipate, `model` at or above 0.5 the template baseline, `listen` above
+/// 0.5 Harmony::listen (else the paper's Harmony::bar), and a `key` outside -1..23 is automatic.
+/// Real-time safe.
 accompany::Settings to_settings(const ControlInputs& controls) noexcept;
 
 /// The key control's value for a key setting (keys::auto_key for automatic).

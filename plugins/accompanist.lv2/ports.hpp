@@ -29,6 +29,8 @@ enum PortIndex : std::uint32_t {
     port_ck,              ///< control out: strokes (CK) of the current bar
     port_lstm_loaded,     ///< control out: toggle, whether the LSTM model loaded
     port_reset,           ///< control in: trigger, a rise ends the phrase now
+    port_listen,          ///< control in: toggle, re-choose each stroke from the bar heard so far
+    port_downbeat_window, ///< control in: s the downbeat stroke may wait for the human's note
     port_count
 };
 

@@ -1,7 +1,7 @@
 # The executables, run as a user runs them.
 find_package(nlohmann_json 3 REQUIRED)
 add_executable(duet_test_app render_command_test.cpp eval_command_test.cpp analyze_command_test.cpp
-               anticipation_command_test.cpp robot_plan_command_test.cpp)
+               anticipation_command_test.cpp robot_plan_command_test.cpp judge_command_test.cpp)
 target_link_libraries(duet_test_app PRIVATE duet_core duet_test_support duet_warnings GTest::gtest_main
                       nlohmann_json::nlohmann_json)
 target_compile_definitions(duet_test_app PRIVATE DUET_CLI="$<TARGET_FILE:duet-cli>")

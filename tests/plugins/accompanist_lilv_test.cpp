@@ -122,7 +122,9 @@ TEST(AccompanistBundle, LoadsAsDuetAccompanistWithItsPorts) {
                                                symbols::next_chord,
                                                symbols::ck,
                                                symbols::lstm_loaded,
-                                               symbols::reset};
+                                               symbols::reset,
+                                               symbols::listen,
+                                               symbols::downbeat_window};
     ASSERT_EQ(lilv_plugin_get_num_ports(plugin), expected.size());
     for (std::uint32_t i = 0; i < expected.size(); ++i) {
         const LilvPort* port = lilv_plugin_get_port_by_index(plugin, i);
@@ -194,6 +196,8 @@ TEST(AccompanistBundle, ControlDefaultsAndRangesAreTheEngineSettings) {
         {symbols::phrase_end_bars, 0.5, 16, d.phrase_end_bars},
         {symbols::tolerance, 0, 0.2, d.tolerance},
         {symbols::release_gap, 0, 0.2, d.release_gap},
+        {symbols::listen, 0, 1, d.harmony == accompany::Harmony::listen ? 1.0 : 0.0},
+        {symbols::downbeat_window, 0, 0.04, d.downbeat_window},
     };
     for (const Expected& e : expected) {
         SCOPED_TRACE(e.symbol);
@@ -213,6 +217,7 @@ TEST(AccompanistBundle, ControlDefaultsAndRangesAreTheEngineSettings) {
     beyond.phrase_end_bars = 17;
     beyond.tolerance = 1;
     beyond.release_gap = 1;
+    beyond.downbeat_window = 1;
     const accompany::Settings clamped = accompany::sanitized(beyond);
     EXPECT_EQ(clamped.tempo_bpm, 300.0);
     EXPECT_EQ(clamped.beats_per_bar, 12);
@@ -223,6 +228,7 @@ TEST(AccompanistBundle, ControlDefaultsAndRangesAreTheEngineSettings) {
     EXPECT_EQ(clamped.phrase_end_bars, 16.0);
     EXPECT_EQ(clamped.tolerance, 0.2);
     EXPECT_EQ(clamped.release_gap, 0.2);
+    EXPECT_EQ(clamped.downbeat_window, 0.04);
 }
 
 // The labels of the key control are music::Key's names, those of the chord outputs
@@ -451,7 +457,8 @@ TEST_P(AccompanistInLilv, MovingEveryControlWhilePlayingAllocatesNothing) {
     for (const char* symbol :
          {symbols::tempo, symbols::beats_per_bar, symbols::lead, symbols::anticipate, symbols::key,
           symbols::model, symbols::octave, symbols::velocity, symbols::channel, symbols::strokes,
-          symbols::phrase_end_bars, symbols::tolerance, symbols::release_gap}) {
+          symbols::phrase_end_bars, symbols::tolerance, symbols::release_gap, symbols::listen,
+          symbols::downbeat_window}) {
         host.control(symbol) = 1e9f;
         run_to(host.clock() + 4 * GetParam().period);
         host.control(symbol) = -1e9f;

@@ -3,6 +3,8 @@
 #include "accompany/engine.hpp"
 #include "performance.hpp"
 
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
 namespace duet::accompany {
@@ -15,10 +17,19 @@ using test::stroke_frames;
 
 constexpr double kRate = 48000.0;
 
+// The paper's rule: the bar's chord on every stroke (the hand-worked answers below are its).
 Settings template_settings(double bpm = 120.0) {
     Settings s;
     s.tempo_bpm = bpm;
     s.model = ModelChoice::template_baseline;
+    s.harmony = Harmony::bar;
+    return s;
+}
+
+// Listening, the default: each stroke re-chosen from the bar heard so far.
+Settings listening_settings() {
+    Settings s = template_settings();
+    s.harmony = Harmony::listen;
     return s;
 }
 
@@ -261,6 +272,96 @@ TEST(Engine, AnticipatingTheCueStreamIsTheChordStreamLeadEarlierAtAnyPeriod) {
             }
         }
     }
+}
+
+} // namespace
+} // namespace duet::accompany
+
+namespace duet::accompany {
+namespace {
+
+/// The keys struck at `at`.
+std::vector<int> keys_at(const std::vector<test::TimedEvent>& events, std::int64_t at) {
+    std::vector<int> keys;
+    for (const auto& e : events)
+        if (e.on() && e.frame == at)
+            keys.push_back(e.key);
+    return keys;
+}
+
+// C E G C | A A A A: bar 2's chord is C (heard in bar 1, and the template's pick from it). Its
+// first sixteenth is an A, which C does not hold: seven times likelier under a chord that holds it
+// (α/3 against (1 - α)/9), so after it the chooser's belief has left C for the chords holding A,
+// and a corrective stroke sounds on the very next sixteenth, step 1 (3.125 s). The paper's rule
+// keeps C for the whole bar.
+const std::vector<int> kClash = {60, 64, 67, 72, 69, 69, 69, 69};
+
+TEST(Listening, ACorrectiveStrokeFollowsAClashOnTheNextSixteenth) {
+    Engine engine(kRate, listening_settings(), nullptr);
+    const auto run = perform(engine, note_events(quarter_notes(kClash, 120.0), kRate), frame(10.0));
+    const auto strokes = stroke_frames(run.chords);
+    ASSERT_GE(strokes.size(), 2u);
+    EXPECT_EQ(strokes[0], frame(3.0));
+    EXPECT_EQ(keys_at(run.chords, frame(3.0)), (std::vector<int>{48, 52, 55})); // C
+    EXPECT_EQ(strokes[1], frame(3.125));
+    const auto corrected = keys_at(run.chords, frame(3.125));
+    EXPECT_NE(std::find(corrected.begin(), corrected.end(), 57), corrected.end()); // A3
+    EXPECT_EQ(engine.corrections(), 1u);
+    EXPECT_EQ(engine.chords_rechosen(), 1u);
+    // C is released before the correction sounds: never two chords at once.
+    int sounding = 0, most = 0;
+    for (const auto& e : run.chords) {
+        sounding += e.on() ? 1 : -1;
+        most = std::max(most, sounding);
+    }
+    EXPECT_EQ(most, 3);
+    EXPECT_EQ(sounding, 0);
+
+    Engine paper(kRate, template_settings(), nullptr);
+    const auto bar = perform(paper, note_events(quarter_notes(kClash, 120.0), kRate), frame(10.0));
+    const auto paper_strokes = stroke_frames(bar.chords);
+    ASSERT_GE(paper_strokes.size(), 1u);
+    EXPECT_EQ(paper_strokes[0], frame(3.0));
+    EXPECT_TRUE(paper_strokes.size() == 1 || paper_strokes[1] >= frame(5.0));
+    EXPECT_EQ(paper.corrections(), 0u);
+}
+
+TEST(Listening, AHarmonyThatFitsIsNotStruckAgain) {
+    // C E G C | C E G C: bar 2 sounds C under C E G C; nothing calls for another chord.
+    Engine engine(kRate, listening_settings(), nullptr);
+    const auto run =
+        perform(engine, note_events(quarter_notes({60, 64, 67, 72, 60, 64, 67, 72}, 120.0), kRate),
+                frame(10.0));
+    EXPECT_EQ(stroke_frames(run.chords), (std::vector<std::int64_t>{frame(3.0), frame(5.0)}));
+    EXPECT_EQ(engine.corrections(), 0u);
+}
+
+TEST(Listening, TheDownbeatWindowWaitsForTheHumansNoteAndFitsIt) {
+    // Bar 2's A comes 15 ms late. With a 40 ms window the downbeat stroke waits for it and
+    // strikes a chord holding A at once (the chooser hears the note as one sixteenth).
+    auto notes = quarter_notes(kClash, 120.0);
+    notes[4].on += 0.015;
+    Settings s = listening_settings();
+    s.downbeat_window = 0.04;
+    Engine engine(kRate, s, nullptr);
+    const auto run = perform(engine, note_events(notes, kRate), frame(10.0));
+    const auto strokes = stroke_frames(run.chords);
+    ASSERT_GE(strokes.size(), 1u);
+    EXPECT_EQ(strokes[0], frame(3.015));
+    const auto keys = keys_at(run.chords, frame(3.015));
+    EXPECT_NE(std::find(keys.begin(), keys.end(), 57), keys.end());
+
+    // No note on the downbeat: the stroke waits the whole window, then plays the model's chord.
+    auto rest = quarter_notes({60, 64, 67, 72, 69, 69, 69}, 120.0);
+    for (auto& n : rest)
+        if (n.on > 2.9) {
+            n.on += 0.5;
+            n.off += 0.5;
+        }
+    Engine waiting(kRate, s, nullptr);
+    const auto late = perform(waiting, note_events(rest, kRate), frame(10.0));
+    ASSERT_GE(stroke_frames(late.chords).size(), 1u);
+    EXPECT_EQ(stroke_frames(late.chords)[0], frame(3.04));
 }
 
 } // namespace

@@ -102,7 +102,8 @@ TEST(Robustness, TheRealTimePathAllocatesNothing) {
     Settings s;
     s.lead = 0.08;
     s.decision = DecisionMode::anticipate;
-    s.key.reset(); // key estimation on the real-time path too
+    s.key.reset();            // key estimation on the real-time path too
+    s.downbeat_window = 0.03; // listening (the default) with a wait at the downbeat
     Engine engine(kRate, s, lstm.get());
 
     auto notes = test::quarter_notes(

@@ -76,3 +76,41 @@ TEST(Score, MissingFileAndFolderAreErrors) {
 
 } // namespace
 } // namespace duet::score
+
+namespace duet::score {
+namespace {
+
+TEST(Score, ChordsAreWrittenBarByBarSharingEachBarEqually) {
+    const Score s = parse("C4 4 | D4 4 | E4 4 |\nchords C | G C |\nchords - |\n", "t");
+    ASSERT_EQ(s.chords.size(), 4u);
+    EXPECT_EQ(s.chords[0].chord, music::Chord::C);
+    EXPECT_DOUBLE_EQ(s.chords[0].start, 0.0);
+    EXPECT_DOUBLE_EQ(s.chords[0].end, 4.0);
+    EXPECT_EQ(s.chords[1].chord, music::Chord::G);
+    EXPECT_DOUBLE_EQ(s.chords[1].start, 4.0);
+    EXPECT_DOUBLE_EQ(s.chords[1].end, 6.0);
+    EXPECT_EQ(s.chords[2].chord, music::Chord::C);
+    EXPECT_DOUBLE_EQ(s.chords[2].start, 6.0);
+    EXPECT_FALSE(s.chords[3].chord); // '-': no chord
+    EXPECT_DOUBLE_EQ(s.chords[3].end, 12.0);
+}
+
+TEST(Score, BadChordsAreNamedWithTheirLine) {
+    const auto error = [](const std::string& text) {
+        try {
+            parse(text, "t");
+        } catch (const ScoreError& e) {
+            return std::string(e.what());
+        }
+        return std::string("no error");
+    };
+    EXPECT_NE(error("C4 4 |\nchords Cmaj7 |\n").find("t:2: 'Cmaj7' is not a chord"),
+              std::string::npos);
+    EXPECT_NE(error("C4 4 |\nchords C G F Am Dm |\n").find("at most four"), std::string::npos);
+    EXPECT_NE(error("C4 4 |\nchords C\n").find("no closing '|'"), std::string::npos);
+    EXPECT_NE(error("C4 4 |\nchords C | G |\n").find("past the melody"), std::string::npos);
+    EXPECT_NE(error("C4 4 |\nchords | C |\n").find("at least one chord"), std::string::npos);
+}
+
+} // namespace
+} // namespace duet::score

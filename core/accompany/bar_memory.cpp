@@ -1,0 +1,53 @@
+#include "accompany/bar_memory.hpp"
+
+#include <algorithm>
+
+namespace duet::accompany {
+
+namespace {
+
+bool silent(const music::BarTokens& bar) noexcept {
+    return std::all_of(bar.begin(), bar.end(), [](music::Token t) { return t == music::kRest; });
+}
+
+int equal_steps(const music::BarTokens& a, const music::BarTokens& b) noexcept {
+    int same = 0;
+    for (std::size_t s = 0; s < a.size(); ++s)
+        same += a[s] == b[s] ? 1 : 0;
+    return same;
+}
+
+} // namespace
+
+void BarMemory::clear() noexcept {
+    next_ = 0;
+    count_ = 0;
+}
+
+void BarMemory::remember(const music::BarTokens& bar, bool opens_phrase) noexcept {
+    bars_[next_] = {bar, opens_phrase};
+    next_ = (next_ + 1) % capacity;
+    count_ = std::min(count_ + 1, capacity);
+}
+
+const BarMemory::Entry& BarMemory::at(std::size_t age) const noexcept {
+    return bars_[(next_ + capacity - 1 - age) % capacity];
+}
+
+std::optional<music::BarTokens>
+BarMemory::recall_after(const music::BarTokens& last) const noexcept {
+    if (silent(last))
+        return std::nullopt;
+    // A candidate needs a successor in the same phrase: the newest bar has none yet.
+    for (std::size_t age = 1; age < count_; ++age) {
+        const Entry& candidate = at(age);
+        const Entry& successor = at(age - 1);
+        if (successor.opens_phrase || silent(candidate.tokens))
+            continue;
+        if (equal_steps(candidate.tokens, last) >= kAlikeSteps)
+            return successor.tokens;
+    }
+    return std::nullopt;
+}
+
+} // namespace duet::accompany

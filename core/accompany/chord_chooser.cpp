@@ -1,0 +1,191 @@
+#include "accompany/chord_chooser.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+
+namespace duet::accompany {
+
+namespace {
+
+constexpr std::size_t kChords = music::kChordCount;
+/// Model probabilities are floored here, so a class the model rules out can still win on what is
+/// heard.
+constexpr double kProbabilityFloor = 1e-4;
+
+double finite_in(double v, double fallback, double low, double high) noexcept {
+    return std::isfinite(v) ? std::clamp(v, low, high) : fallback;
+}
+
+void normalise(std::array<double, kChords>& b) noexcept {
+    double total = 0.0;
+    for (const double v : b)
+        total += v;
+    if (!(total > 0.0) || !std::isfinite(total)) {
+        b.fill(1.0 / kChords);
+        return;
+    }
+    for (double& v : b)
+        v /= total;
+}
+
+} // namespace
+
+ChordChooser::ChordChooser(const ChooserTuning& tuning, const HarmonyModel& harmony) noexcept
+    : harmony_(harmony) {
+    const ChooserTuning d;
+    tuning_.evidence_weight = finite_in(tuning.evidence_weight, d.evidence_weight, 0.0, 4.0);
+    tuning_.model_weight = finite_in(tuning.model_weight, d.model_weight, 0.0, 4.0);
+    tuning_.change_cost = finite_in(tuning.change_cost, d.change_cost, 0.0, 16.0);
+    tuning_.recall_weight = finite_in(tuning.recall_weight, d.recall_weight, 0.0, 4.0);
+    harmony_.chord_tone_share = finite_in(harmony.chord_tone_share, 0.7, 0.25, 0.99);
+    const double a = harmony_.chord_tone_share;
+    emit_in_ = std::pow(a / 3.0, tuning_.evidence_weight);
+    emit_out_ = std::pow((1.0 - a) / 9.0, tuning_.evidence_weight);
+    recall_in_ = std::pow(a / 3.0, tuning_.recall_weight);
+    recall_out_ = std::pow((1.0 - a) / 9.0, tuning_.recall_weight);
+    // remaining(s) = 1 + (1 - q(s+1)) remaining(s+1), round the bar until it settles.
+    remaining_.fill(1.0);
+    for (int pass = 0; pass < 64; ++pass)
+        for (int s = music::kStepsPerBar - 1; s >= 0; --s) {
+            const int next = (s + 1) % music::kStepsPerBar;
+            const double q =
+                finite_in(harmony_.change_at[static_cast<std::size_t>(next)], 1.0, 0.0, 1.0);
+            remaining_[static_cast<std::size_t>(s)] =
+                std::min(1.0 + (1.0 - q) * remaining_[static_cast<std::size_t>(next)], 1.0e3);
+        }
+    reset();
+}
+
+void ChordChooser::reset() noexcept {
+    belief_.fill(1.0 / kChords);
+    step_ = 0;
+    heard_ = false;
+    expected_.reset();
+    expected_next_.reset();
+    mismatches_ = 0;
+}
+
+void ChordChooser::expect_next_bar(const std::optional<music::BarTokens>& tokens) noexcept {
+    expected_next_ = tokens;
+}
+
+void ChordChooser::anticipate(Belief& b, const std::optional<music::BarTokens>& bar,
+                              int step) const noexcept {
+    if (!bar || !(tuning_.recall_weight > 0.0))
+        return;
+    const int end = step < music::kStepsPerBar / 2 ? music::kStepsPerBar / 2 : music::kStepsPerBar;
+    for (int s = step; s < end; ++s) {
+        const music::Token t = (*bar)[static_cast<std::size_t>(s)];
+        if (t == music::kRest || t >= music::kTokenValues)
+            continue;
+        const unsigned bit = 1U << music::pitch_class(t);
+        for (std::size_t c = 0; c < kChords; ++c)
+            b[c] *= (music::pitch_class_mask(music::kAllChords[c]) & bit) != 0 ? recall_in_
+                                                                               : recall_out_;
+        normalise(b);
+    }
+}
+
+void ChordChooser::transition(Belief& b, int into_step,
+                              const model::ChordProbabilities* bar_prior) const noexcept {
+    const double q = finite_in(
+        harmony_.change_at[static_cast<std::size_t>(std::clamp(into_step, 0, 15))], 0.0, 0.0, 1.0);
+    Belief next{};
+    for (std::size_t c = 0; c < kChords; ++c) {
+        next[c] += (1.0 - q) * b[c];
+        for (std::size_t d = 0; d < kChords; ++d)
+            next[d] += q * b[c] * harmony_.after[c][d];
+    }
+    if (into_step == 0 && bar_prior != nullptr && tuning_.model_weight > 0.0)
+        for (std::size_t c = 0; c < kChords; ++c) {
+            const double p = std::isfinite((*bar_prior)[c]) ? double((*bar_prior)[c]) : 0.0;
+            next[c] *= std::pow(std::max(p, kProbabilityFloor), tuning_.model_weight);
+        }
+    normalise(next);
+    b = next;
+}
+
+void ChordChooser::observe(Belief& b, music::Token token) const noexcept {
+    if (token == music::kRest || token >= music::kTokenValues)
+        return;
+    const unsigned bit = 1U << music::pitch_class(token);
+    for (std::size_t c = 0; c < kChords; ++c)
+        b[c] *= (music::pitch_class_mask(music::kAllChords[c]) & bit) != 0 ? emit_in_ : emit_out_;
+    normalise(b);
+}
+
+void ChordChooser::enter(int step, const model::ChordProbabilities* bar_prior) noexcept {
+    step_ = std::clamp(step, 0, music::kStepsPerBar - 1);
+    transition(belief_, step_, bar_prior);
+    heard_ = false;
+    if (step_ == 0) {
+        expected_ = expected_next_;
+        expected_next_.reset();
+        mismatches_ = 0;
+    }
+}
+
+void ChordChooser::hear(music::Token token) noexcept {
+    if (heard_ || token >= music::kTokenValues)
+        return;
+    heard_ = true;
+    observe(belief_, token);
+    if (expected_ && (*expected_)[static_cast<std::size_t>(step_)] != token &&
+        ++mismatches_ > kRecallMismatches)
+        expected_.reset();
+}
+
+model::ChordProbabilities ChordChooser::forecast(int ahead,
+                                                 const model::ChordProbabilities* next_bar_prior,
+                                                 music::Token also) const noexcept {
+    Belief b = belief_;
+    const int steps = std::clamp(ahead, 0, 4 * music::kStepsPerBar);
+    for (int i = 1; i <= steps; ++i) {
+        const int into = (step_ + i) % music::kStepsPerBar;
+        transition(b, into,
+                   into == 0 && step_ + i == music::kStepsPerBar ? next_bar_prior : nullptr);
+    }
+    observe(b, also);
+    // What the passage played before says is coming, where it is known.
+    const int target = step_ + steps;
+    if (target < music::kStepsPerBar)
+        anticipate(b, expected_, heard_ && steps == 0 ? target + 1 : target);
+    else if (target < 2 * music::kStepsPerBar)
+        anticipate(b, expected_next_, target - music::kStepsPerBar);
+    model::ChordProbabilities p{};
+    for (std::size_t c = 0; c < kChords; ++c)
+        p[c] = static_cast<float>(b[c]);
+    return p;
+}
+
+std::array<double, music::kChordCount>
+ChordChooser::expected_fit(const model::ChordProbabilities& p) const noexcept {
+    const double a = harmony_.chord_tone_share;
+    std::array<double, kChords> fit{};
+    for (std::size_t c = 0; c < kChords; ++c)
+        for (std::size_t t = 0; t < kChords; ++t) {
+            const double shared = std::popcount(music::pitch_class_mask(music::kAllChords[c]) &
+                                                music::pitch_class_mask(music::kAllChords[t]));
+            fit[c] += double(p[t]) * (a * shared / 3.0 + (1.0 - a) * (3.0 - shared) / 9.0);
+        }
+    return fit;
+}
+
+music::Chord ChordChooser::choose(std::optional<music::Chord> sounding, int ahead,
+                                  const model::ChordProbabilities* next_bar_prior,
+                                  music::Token also) const noexcept {
+    const std::array<double, kChords> fit = expected_fit(forecast(ahead, next_bar_prior, also));
+    // Ties go to the lower index (the order of music::kAllChords).
+    const std::size_t best =
+        static_cast<std::size_t>(std::max_element(fit.begin(), fit.end()) - fit.begin());
+    const std::optional<music::Chord> keep = model::valid_chord(sounding);
+    const int target =
+        (step_ + std::clamp(ahead, 0, 4 * music::kStepsPerBar)) % music::kStepsPerBar;
+    const double margin = tuning_.change_cost / remaining_[static_cast<std::size_t>(target)];
+    if (keep && fit[static_cast<std::size_t>(music::index(*keep))] + margin >= fit[best])
+        return *keep;
+    return music::kAllChords[best];
+}
+
+} // namespace duet::accompany

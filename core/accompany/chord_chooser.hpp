@@ -1,0 +1,108 @@
+#pragma once
+
+#include "accompany/harmony_model.hpp"
+#include "model/chord_model.hpp"
+#include "music/chord.hpp"
+#include "music/token.hpp"
+
+#include <array>
+#include <optional>
+
+namespace duet::accompany {
+
+/// How the chooser weighs the accompanist's model against what it hears.
+struct ChooserTuning {
+    /// The exponent on each heard sixteenth's emission (1: each sixteenth is one observation).
+    double evidence_weight = 1.0;
+    /// β: the exponent on the accompanist model's probabilities for a bar, multiplied into the
+    /// harmony model's own forecast at that bar line (0: the model is not heard).
+    double model_weight = 0.5;
+    /// What a change of chord costs, in melody sixteenths: the sounding chord is kept unless
+    /// another's expected fit, over the sixteenths a chord struck then is expected to sound before
+    /// the harmony moves on, is higher by this many. The hysteresis that keeps chords from flipping
+    /// back and forth, least where the harmony usually changes (a bar line) and most just before.
+    double change_cost = 1.75;
+    /// The exponent on each sixteenth of a recalled passage (expect_next_bar), heard ahead as
+    /// soft evidence for the half bar a choice is for (0: recall is not heard).
+    double recall_weight = 1.5;
+};
+
+/// Chooses the chord to strike from what has been heard, sixteenth by sixteenth: the forward
+/// filter of a hidden Markov model whose hidden state is the chord sounding (HarmonyModel: a
+/// chord holds, or changes with the probability of its place in the bar, by a bigram) and whose
+/// observation is the melody's pitch class (α/3 for each chord tone, (1 - α)/9 for each other
+/// pitch class, a rest observes nothing). At each bar line the accompanist's model (the LSTM or
+/// the template, from the bar before) weighs in with β.
+///
+/// A choice is made for a step at or after the current one (the lead: a stroke is committed
+/// before it sounds) from the forecast there, as the chord with the highest expected fit:
+/// Σ_c' P(c') F(c | c'), F(c | c') = α |c ∩ c'| / 3 + (1 - α)(3 - |c ∩ c'|) / 9, the share of
+/// melody sixteenths expected to be its chord tones if c' sounded. Where the forecast is unsure
+/// this prefers the chord that shares most notes with the likely ones, and the chord sounding now
+/// is kept unless another beats it by change_cost sixteenths over the chord's expected remaining
+/// duration (from the harmony model's change probabilities).
+///
+/// Fixed-size state: nothing allocates, locks or throws.
+class ChordChooser {
+public:
+    explicit ChordChooser(const ChooserTuning& tuning = {},
+                          const HarmonyModel& harmony = HarmonyModel::pop909()) noexcept;
+
+    /// A new phrase: nothing known, at step 0 of its first bar, unheard.
+    void reset() noexcept;
+    /// Moves on to `step` (0..15; 0 is a bar line, where `bar_prior`, when given, weighs in).
+    void enter(int step, const model::ChordProbabilities* bar_prior = nullptr) noexcept;
+    /// What the melody played on the current step; rests observe nothing, tokens over 12 are
+    /// ignored. Once per step: a second call is ignored. A bar that departs from its recalled
+    /// passage on more than kRecallMismatches steps stops expecting it.
+    void hear(music::Token token) noexcept;
+    /// What the melody is expected to play in the next bar (a passage played before, from
+    /// BarMemory), or none. From that bar line on, a choice for a step also hears the expected
+    /// sixteenths from that step to the end of its half bar, each with recall_weight.
+    void expect_next_bar(const std::optional<music::BarTokens>& tokens) noexcept;
+    [[nodiscard]] bool expecting() const noexcept { return expected_.has_value(); }
+    static constexpr int kRecallMismatches = 2;
+
+    /// The current step (0..15) and whether it has been heard.
+    [[nodiscard]] int step() const noexcept { return step_; }
+    [[nodiscard]] bool heard() const noexcept { return heard_; }
+
+    /// P(chord at `ahead` steps after the current one | heard so far), with the model's
+    /// probabilities for the next bar when the forecast crosses a bar line, and `also` (a note
+    /// just struck) observed on that step.
+    [[nodiscard]] model::ChordProbabilities
+    forecast(int ahead = 0, const model::ChordProbabilities* next_bar_prior = nullptr,
+             music::Token also = music::kRest) const noexcept;
+    /// The expected fit of each chord under a distribution.
+    [[nodiscard]] std::array<double, music::kChordCount>
+    expected_fit(const model::ChordProbabilities& p) const noexcept;
+    /// The chord to strike `ahead` steps from now, with `sounding` the chord that sounds then.
+    [[nodiscard]] music::Chord choose(std::optional<music::Chord> sounding, int ahead = 0,
+                                      const model::ChordProbabilities* next_bar_prior = nullptr,
+                                      music::Token also = music::kRest) const noexcept;
+
+    [[nodiscard]] const ChooserTuning& tuning() const noexcept { return tuning_; }
+    [[nodiscard]] const HarmonyModel& harmony() const noexcept { return harmony_; }
+
+private:
+    using Belief = std::array<double, music::kChordCount>;
+    void transition(Belief& b, int into_step,
+                    const model::ChordProbabilities* bar_prior) const noexcept;
+    void observe(Belief& b, music::Token token) const noexcept;
+    /// The recalled sixteenths of `bar` (current or next) from `step` to the end of its half bar.
+    void anticipate(Belief& b, const std::optional<music::BarTokens>& bar, int step) const noexcept;
+
+    ChooserTuning tuning_;
+    HarmonyModel harmony_;
+    double emit_in_ = 0.0, emit_out_ = 0.0;     ///< weighted emissions of a chord tone / another
+    double recall_in_ = 1.0, recall_out_ = 1.0; ///< the same for a recalled sixteenth
+    std::optional<music::BarTokens> expected_, expected_next_;
+    int mismatches_ = 0;
+    /// The expected sixteenths a chord struck on each step sounds before the harmony changes.
+    std::array<double, music::kStepsPerBar> remaining_{};
+    Belief belief_{};
+    int step_ = 0;
+    bool heard_ = false;
+};
+
+} // namespace duet::accompany

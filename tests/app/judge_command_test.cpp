@@ -1,0 +1,87 @@
+// duet-cli judge, run as a user runs it, on a small part of POP909: the table's rows, and the
+// order a musician expects of them.
+#include "cli_runner.hpp"
+#include "data/pop909.hpp"
+#include "support/paths.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include <gtest/gtest.h>
+
+namespace duet {
+namespace {
+
+using test::read_text;
+using test::run_cli;
+
+TEST(JudgeCommand, WithoutTheDataSetSaysWhatIsMissing) {
+    const auto log = test::binary_dir() / "judge_usage.log";
+    EXPECT_NE(run_cli("judge -o report.md", log), 0);
+    EXPECT_NE(read_text(log).find("--pop909"), std::string::npos);
+}
+
+// Songs 1..120 split by song; the first 4 of their test part, through the real engine.
+TEST(JudgeCommand, ScoresTheEngineBesideTheReferencesOnHeldOutSongs) {
+    const auto root = test::pop909_dir();
+    if (root.empty() || data::pop909_songs_folder(root).empty())
+        GTEST_SKIP() << "POP909 not found (set DUET_POP909_DIR); skipping the judge";
+    const auto dir = test::binary_dir() / "judge_report";
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    // A model report with a title and an older judge block: the block is replaced, the rest kept.
+    {
+        std::ofstream summary(dir / "model-report.md");
+        summary << "# Chord model report\n\n<!-- judge: begin -->\nold\n<!-- judge: end -->\n"
+                   "\n## Data\n";
+    }
+    const auto log = dir / "judge.log";
+    ASSERT_EQ(run_cli("judge --pop909 '" + root.string() +
+                          "' --songs 120 --limit 4 --robot-lead "
+                          "0.3 --json '" +
+                          (dir / "judge.json").string() + "' --summary-into '" +
+                          (dir / "model-report.md").string() + "' -o '" +
+                          (dir / "harmony-report.md").string() + "'",
+                      log),
+              0)
+        << read_text(log);
+    const auto j = nlohmann::json::parse(read_text(dir / "judge.json"));
+    EXPECT_EQ(j["songs"], 4);
+    EXPECT_GT(j["bars"].get<int>(), 100);
+    std::map<std::string, nlohmann::json> fit;
+    for (const auto& row : j["rows"])
+        fit[row["name"].get<std::string>()] = row["fit"];
+    ASSERT_EQ(fit.size(), 15u);
+    const auto nic = [&](const std::string& name) {
+        EXPECT_TRUE(fit.count(name)) << name;
+        return fit[name]["note_in_chord"].get<double>();
+    };
+    const double listening = nic("Duet, listening (the default session)");
+    const double bar_chord = nic("Duet, the paper's bar chord");
+    const double tonic = nic("always the tonic");
+    const double labels = nic("annotated chords (ceiling)");
+    // The annotated chords fit far better than a constant tonic; listening beats the paper's
+    // one chord a bar, and is never below the tonic.
+    EXPECT_GT(labels, tonic + 0.1);
+    EXPECT_GT(listening, bar_chord + 0.03);
+    EXPECT_GT(listening, tonic);
+    for (const auto& [name, f] : fit) {
+        EXPECT_GE(f["note_in_chord"].get<double>(), 0.0) << name;
+        EXPECT_LE(f["note_in_chord"].get<double>(), 1.0) << name;
+        EXPECT_GT(f["coverage"].get<double>(), 0.8) << name;
+    }
+    const std::string summary = read_text(dir / "model-report.md");
+    EXPECT_EQ(summary.find("old"), std::string::npos);
+    EXPECT_EQ(summary.rfind("# Chord model report\n", 0), 0u);
+    EXPECT_NE(summary.find("## What sounds under the melody"), std::string::npos);
+    EXPECT_NE(summary.find("## Data"), std::string::npos);
+    const std::string report = read_text(dir / "harmony-report.md");
+    EXPECT_NE(report.find("CTnCTR = (n_c + n_p) / (n_c + n_n)"), std::string::npos);
+    EXPECT_NE(report.find("duet-cli judge --pop909"), std::string::npos);
+}
+
+} // namespace
+} // namespace duet

@@ -1,0 +1,70 @@
+// The accompanist's memory of the bars played, on bars written out by hand.
+#include "accompany/bar_memory.hpp"
+
+#include <gtest/gtest.h>
+
+namespace duet::accompany {
+namespace {
+
+music::BarTokens quarters(int a, int b, int c, int d) {
+    music::BarTokens bar{};
+    const int notes[] = {a, b, c, d};
+    for (int beat = 0; beat < 4; ++beat)
+        for (int s = 0; s < 4; ++s)
+            bar[static_cast<std::size_t>(4 * beat + s)] = static_cast<music::Token>(notes[beat]);
+    return bar;
+}
+
+// Ode to Joy's first phrase in tokens (pitch class + 1): E E F G | G F E D | C C D E.
+const music::BarTokens kBar1 = quarters(5, 5, 6, 8);
+const music::BarTokens kBar2 = quarters(8, 6, 5, 3);
+const music::BarTokens kBar3 = quarters(1, 1, 3, 5);
+
+TEST(BarMemory, RecallsWhatFollowedTheLatestAlikeBar) {
+    BarMemory memory;
+    memory.remember(kBar1, true);
+    memory.remember(kBar2, false);
+    memory.remember(kBar3, false);
+    ASSERT_EQ(memory.recall_after(kBar1), kBar2);
+    EXPECT_EQ(memory.recall_after(kBar2), kBar3);
+    EXPECT_FALSE(memory.recall_after(kBar3)); // nothing followed it yet
+    // Alike: two sixteenths of sixteen may differ, three may not.
+    music::BarTokens varied = kBar1;
+    varied[3] = varied[7] = 12;
+    EXPECT_EQ(memory.recall_after(varied), kBar2);
+    varied[11] = 12;
+    EXPECT_FALSE(memory.recall_after(varied));
+    // The latest wins: after E E F G came C C D E the second time.
+    memory.remember(kBar1, false);
+    memory.remember(kBar3, false);
+    EXPECT_EQ(memory.recall_after(kBar1), kBar3);
+}
+
+TEST(BarMemory, APhraseBreakIsNoSuccessionAndSilenceIsNoBar) {
+    BarMemory memory;
+    memory.remember(kBar1, true);
+    memory.remember(kBar2, true); // a new phrase began: it did not follow bar 1
+    memory.remember(kBar3, false);
+    EXPECT_FALSE(memory.recall_after(kBar1));
+    EXPECT_EQ(memory.recall_after(kBar2), kBar3);
+    const music::BarTokens silent{};
+    memory.remember(silent, false);
+    memory.remember(kBar1, false);
+    EXPECT_FALSE(memory.recall_after(silent));
+}
+
+TEST(BarMemory, KeepsTheLastBarsOnly) {
+    BarMemory memory;
+    memory.remember(kBar1, true);
+    memory.remember(kBar2, false);
+    for (std::size_t i = 0; i < BarMemory::capacity; ++i)
+        memory.remember(kBar3, false);
+    EXPECT_EQ(memory.size(), BarMemory::capacity);
+    EXPECT_FALSE(memory.recall_after(kBar1)); // pushed out
+    memory.clear();
+    EXPECT_EQ(memory.size(), 0u);
+    EXPECT_FALSE(memory.recall_after(kBar3));
+}
+
+} // namespace
+} // namespace duet::accompany

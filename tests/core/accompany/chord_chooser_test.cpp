@@ -1,0 +1,176 @@
+// The listening chooser on cases worked by hand. A harmony model with α = 0.7 so that
+// F(c | c') = 0.7 |c ∩ c'| / 3 + 0.3 (3 - |c ∩ c'|) / 9: a chord scores 0.7 against itself, 0.5
+// against one sharing two notes, 0.3 against one sharing one, 0.1 against one sharing none.
+#include "accompany/chord_chooser.hpp"
+#include "allocation/allocation_counter.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include <gtest/gtest.h>
+
+namespace duet::accompany {
+namespace {
+
+using music::Chord;
+
+std::size_t at(Chord c) {
+    return static_cast<std::size_t>(music::index(c));
+}
+
+model::ChordProbabilities only(std::initializer_list<std::pair<Chord, float>> mass) {
+    model::ChordProbabilities p{};
+    for (const auto& [c, m] : mass)
+        p[at(c)] = m;
+    return p;
+}
+
+music::Token token(int pitch_class) {
+    return static_cast<music::Token>(pitch_class + 1);
+}
+
+/// A model whose chords change only at the bar line, with probability `change`, uniformly.
+HarmonyModel bar_changes(double change) {
+    HarmonyModel h;
+    h.change_at.fill(0.0);
+    h.change_at[0] = change;
+    for (std::size_t c = 0; c < h.after.size(); ++c)
+        for (std::size_t d = 0; d < h.after.size(); ++d)
+            h.after[c][d] = c == d ? 0.0 : 1.0 / 6.0;
+    h.chord_tone_share = 0.7;
+    return h;
+}
+
+/// A chooser that takes the model's word at the bar line (β = 1, a full change) and hears
+/// nothing else yet.
+ChordChooser told(const model::ChordProbabilities& prior, ChooserTuning tuning = {}) {
+    tuning.model_weight = 1.0;
+    ChordChooser chooser(tuning, bar_changes(1.0));
+    chooser.enter(0, &prior);
+    return chooser;
+}
+
+TEST(ChordChooser, ExpectedFitCountsSharedNotes) {
+    const ChordChooser chooser = told(only({{Chord::C, 1.0f}}));
+    const auto fit = chooser.expected_fit(chooser.forecast());
+    EXPECT_NEAR(fit[at(Chord::C)], 0.7, 1e-3);
+    EXPECT_NEAR(fit[at(Chord::Am)], 0.7 * 2 / 3 + 0.3 / 9, 1e-3); // A C E: C, E shared
+    EXPECT_NEAR(fit[at(Chord::G)], 0.7 / 3 + 0.3 * 2 / 9, 1e-3);  // G B D: G shared
+    EXPECT_NEAR(fit[at(Chord::Dm)], 0.3 * 3 / 9, 1e-3);           // D F A: none
+}
+
+TEST(ChordChooser, WhenUnsureChoosesTheChordSharingMostWithTheLikelyOnes) {
+    // P(C) 0.4, P(Am) 0.3, P(F) 0.3: C scores 0.4·0.7 + 0.3·0.5 + 0.3·0.3 = 0.52,
+    // Am 0.4·0.5 + 0.3·0.7 + 0.3·0.5 = 0.56, F 0.4·0.3 + 0.3·0.5 + 0.3·0.7 = 0.48.
+    const ChordChooser chooser =
+        told(only({{Chord::C, 0.4f}, {Chord::Am, 0.3f}, {Chord::F, 0.3f}}));
+    const auto fit = chooser.expected_fit(chooser.forecast());
+    EXPECT_NEAR(fit[at(Chord::C)], 0.52, 1e-3);
+    EXPECT_NEAR(fit[at(Chord::Am)], 0.56, 1e-3);
+    EXPECT_NEAR(fit[at(Chord::F)], 0.48, 1e-3);
+    EXPECT_EQ(chooser.choose(std::nullopt), Chord::Am); // not the argmax, C
+}
+
+TEST(ChordChooser, AChangeMustPayForItselfOverWhatIsLeftOfTheChord) {
+    // With changes only at the bar line, a chord struck there sounds 16 sixteenths: a change
+    // costing c sixteenths must win c / 16 of expected fit. C is 0.04 behind Am, F 0.08 behind.
+    const auto prior = only({{Chord::C, 0.4f}, {Chord::Am, 0.3f}, {Chord::F, 0.3f}});
+    ChooserTuning cheap;
+    cheap.change_cost = 0.48; // 0.03 a sixteenth
+    ChooserTuning dear;
+    dear.change_cost = 0.8; // 0.05 a sixteenth
+    EXPECT_EQ(told(prior, cheap).choose(Chord::C), Chord::Am);
+    EXPECT_EQ(told(prior, dear).choose(Chord::C), Chord::C);
+    EXPECT_EQ(told(prior, dear).choose(Chord::F), Chord::Am);
+    // Twelve steps on, four sixteenths remain: the same gap costs four times as much.
+    ChordChooser late = told(prior, cheap);
+    for (int step = 1; step <= 12; ++step)
+        late.enter(step);
+    EXPECT_EQ(late.choose(Chord::C), Chord::C);
+    EXPECT_EQ(late.choose(std::nullopt), Chord::Am);
+}
+
+TEST(ChordChooser, WhatIsHeardOutweighsAWrongModel) {
+    // The model says C at the bar line; then a whole beat of A, which C does not hold: A is in
+    // F, Am and Dm only. With no change possible within the bar the belief moves among the
+    // chords the bar line left possible.
+    ChordChooser chooser = told(only({{Chord::C, 0.7f}, {Chord::F, 0.15f}, {Chord::Dm, 0.15f}}));
+    EXPECT_EQ(chooser.choose(Chord::C), Chord::C);
+    for (int step = 0; step < 4; ++step) {
+        chooser.hear(token(9));
+        chooser.enter(step + 1);
+    }
+    EXPECT_EQ(chooser.step(), 4);
+    EXPECT_FALSE(chooser.heard());
+    const Chord now = chooser.choose(Chord::C);
+    EXPECT_TRUE(now == Chord::F || now == Chord::Dm) << music::name(now);
+    // One emission per step: hearing twice counts once.
+    ChordChooser twice = told(only({{Chord::C, 0.5f}, {Chord::F, 0.5f}}));
+    twice.hear(token(9));
+    const auto once = twice.forecast();
+    twice.hear(token(9));
+    EXPECT_EQ(twice.forecast(), once);
+}
+
+TEST(ChordChooser, TheForecastCrossesTheBarLineWithTheNextBarsModel) {
+    // Sure of C now; at the bar line the chord changes for certain (bar_changes(1)), and the next
+    // bar's model says G.
+    ChordChooser chooser = told(only({{Chord::C, 1.0f}}));
+    for (int step = 1; step < 16; ++step)
+        chooser.enter(step);
+    const auto next = only({{Chord::G, 1.0f}});
+    EXPECT_EQ(chooser.choose(Chord::C, 0, &next), Chord::C); // still this bar
+    const auto p = chooser.forecast(1, &next);
+    EXPECT_GT(p[at(Chord::G)], 0.99f);
+    EXPECT_EQ(chooser.choose(Chord::C, 1, &next), Chord::G);
+}
+
+TEST(ChordChooser, ANoteJustStruckIsHeardOnTheStepItIsFor) {
+    // Nothing known, E struck: C, Em and Am hold it; C shares two notes with each of the others
+    // (E G with Em, C E with Am), so it has the highest expected fit.
+    ChordChooser chooser({}, bar_changes(1.0));
+    EXPECT_EQ(chooser.choose(std::nullopt, 0, nullptr, token(4)), Chord::C);
+    EXPECT_FALSE(chooser.heard()); // `also` is not kept
+    const auto p = chooser.forecast(0, nullptr, token(4));
+    EXPECT_GT(p[at(Chord::Em)], p[at(Chord::G)]);
+}
+
+TEST(ChordChooser, ThePop909ModelChangesChordsOnStrongBeats) {
+    const HarmonyModel& h = HarmonyModel::pop909();
+    EXPECT_GT(h.change_at[0], h.change_at[8]);
+    EXPECT_GT(h.change_at[8], h.change_at[4]);
+    EXPECT_LT(h.change_at[1], 0.001);
+    for (const auto& row : h.after) {
+        double total = 0.0;
+        for (const double v : row)
+            total += v;
+        EXPECT_NEAR(total, 1.0, 1e-5);
+    }
+    // G goes home to C most often.
+    EXPECT_EQ(std::max_element(h.after[at(Chord::G)].begin(), h.after[at(Chord::G)].end()) -
+                  h.after[at(Chord::G)].begin(),
+              static_cast<long>(at(Chord::C)));
+}
+
+TEST(ChordChooser, BadInputChangesNothingAndNothingAllocates) {
+    model::ChordProbabilities bad{};
+    bad.fill(std::numeric_limits<float>::quiet_NaN());
+    ChooserTuning tuning;
+    tuning.evidence_weight = std::numeric_limits<double>::infinity();
+    tuning.model_weight = -1.0;
+    ChordChooser chooser(tuning);
+    const duet::test::CountAllocations counter;
+    chooser.enter(0, &bad);
+    chooser.hear(200);
+    chooser.enter(99);
+    const Chord c = chooser.choose(std::nullopt, 1000, &bad, 99);
+    EXPECT_EQ(counter.count(), 0u);
+    EXPECT_FALSE(chooser.heard());
+    EXPECT_EQ(chooser.step(), 15);
+    EXPECT_TRUE(model::valid_chord(c).has_value());
+    for (const float p : chooser.forecast())
+        EXPECT_TRUE(std::isfinite(p));
+}
+
+} // namespace
+} // namespace duet::accompany
