@@ -1,14 +1,18 @@
 // duet-cli judge, run as a user runs it, on a small part of POP909: the table's rows, and the
 // order a musician expects of them.
+#include "accompany/harmony_model.hpp"
 #include "cli_runner.hpp"
 #include "data/pop909.hpp"
 #include "support/paths.hpp"
 
+#include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -63,9 +67,10 @@ TEST(JudgeCommand, ScoresTheEngineBesideTheReferencesOnHeldOutSongs) {
     const double bar_chord = nic("Duet, the paper's bar chord");
     const double tonic = nic("always the tonic");
     const double labels = nic("annotated chords (ceiling)");
-    // The annotated chords fit far better than a constant tonic; listening beats the paper's
-    // one chord a bar, and is never below the tonic.
-    EXPECT_GT(labels, tonic + 0.1);
+    const double template_previous = nic("template on the previous bar");
+    // The annotated chords fit far better than a guess from the bar before; listening beats the
+    // paper's one chord a bar, and is not below the tonic.
+    EXPECT_GT(labels, template_previous + 0.05);
     EXPECT_GT(listening, bar_chord + 0.03);
     EXPECT_GT(listening, tonic);
     for (const auto& [name, f] : fit) {
@@ -81,6 +86,36 @@ TEST(JudgeCommand, ScoresTheEngineBesideTheReferencesOnHeldOutSongs) {
     const std::string report = read_text(dir / "harmony-report.md");
     EXPECT_NE(report.find("CTnCTR = (n_c + n_p) / (n_c + n_n)"), std::string::npos);
     EXPECT_NE(report.find("duet-cli judge --pop909"), std::string::npos);
+}
+
+// The listening chooser's harmony model is what the training songs' labels say: learnt again
+// from POP909, it matches the shipped constants to their six significant digits.
+TEST(JudgeCommand, TheShippedHarmonyModelIsLearntFromTheTrainingSongs) {
+    const auto root = test::pop909_dir();
+    if (root.empty() || data::pop909_songs_folder(root).empty())
+        GTEST_SKIP() << "POP909 not found (set DUET_POP909_DIR); skipping the harmony model";
+    const auto log = test::binary_dir() / "judge_harmony_model.log";
+    ASSERT_EQ(run_cli("judge --pop909 '" + root.string() + "' --harmony-model", log), 0)
+        << read_text(log);
+    const std::string text = read_text(log);
+    std::vector<double> printed;
+    for (const char* p = text.c_str(); *p != '\0';) {
+        if (*p >= '0' && *p <= '9') {
+            char* end = nullptr;
+            printed.push_back(std::strtod(p, &end));
+            p = end;
+        } else {
+            ++p;
+        }
+    }
+    const accompany::HarmonyModel& shipped = accompany::HarmonyModel::pop909();
+    std::vector<double> expected(shipped.change_at.begin(), shipped.change_at.end());
+    for (const auto& row : shipped.after)
+        expected.insert(expected.end(), row.begin(), row.end());
+    expected.push_back(shipped.chord_tone_share);
+    ASSERT_EQ(printed.size(), expected.size()) << text;
+    for (std::size_t i = 0; i < expected.size(); ++i)
+        EXPECT_NEAR(printed[i], expected[i], 1e-5 * std::max(1e-3, expected[i])) << i;
 }
 
 } // namespace

@@ -34,12 +34,13 @@ double wav_rms(const std::filesystem::path& p, double from, double to) {
     return count ? std::sqrt(sum / count) : 0.0;
 }
 
+// The paper's rule (--harmony bar): the bar-line chord on every stroke, worked by hand.
 TEST(RenderCommand, OdeToJoyGetsTheHandWorkedChordsAndAnAudibleWav) {
     const auto out = test::binary_dir() / "render_test" / "ode";
     std::filesystem::remove_all(out.parent_path());
     const auto log = test::binary_dir() / "render_test.log";
     ASSERT_EQ(run_cli("render '" + test::resource("melodies/ode_to_joy.mid").string() + "' -o '" +
-                          out.string() + "' --model template",
+                          out.string() + "' --model template --harmony bar",
                       log),
               0)
         << read_text(log);

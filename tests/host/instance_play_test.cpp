@@ -49,6 +49,7 @@ protected:
         accompanist.set_control("tempo", take::tempo_bpm);
         accompanist.set_control("lead", 0.1f);
         accompanist.set_control("anticipate", 1.0f);
+        accompanist.set_control("listen", 0.0f); // the take's chords are the paper's rule
         const std::string melody_in = accompanist.jack_port_name("melody_in");
         const std::string chords_out = accompanist.jack_port_name("chords_out");
         const std::string cue_out = accompanist.jack_port_name("cue_out");

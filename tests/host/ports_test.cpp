@@ -22,7 +22,7 @@ protected:
 };
 
 TEST_F(AccompanistPorts, AreDescribedByIndex) {
-    ASSERT_EQ(ports.size(), 23u);
+    ASSERT_EQ(ports.size(), 25u);
     for (std::uint32_t i = 0; i < ports.size(); ++i)
         EXPECT_EQ(ports[i].index, i);
     EXPECT_EQ(ports[0].symbol, "melody_in");

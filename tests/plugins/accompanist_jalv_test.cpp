@@ -75,7 +75,8 @@ JalvProcess::Options jalv_options(const std::string& server) {
     options.client_name = client;
     options.server = server;
     options.lv2_path = binary_dir() / "lv2";
-    options.controls = {"tempo=120", "model=1", "lead=0.1", "anticipate=1"};
+    // listen=0: the take's chords are worked by hand for the paper's rule.
+    options.controls = {"tempo=120", "model=1", "lead=0.1", "anticipate=1", "listen=0"};
     options.preload = DUET_JALV_PRELOAD;
     return options;
 }

@@ -84,6 +84,11 @@ void use_template(Lv2TestHost& host) {
     host.control(symbols::model) = accompanist::models::template_baseline;
 }
 
+// The take's chords worked by hand are the paper's rule: the bar-line chord on every stroke.
+void paper_rule(Lv2TestHost& host) {
+    host.control(symbols::listen) = 0.0f;
+}
+
 std::string bundle_path(const Lv2TestHost& host) {
     char* path = lilv_node_get_path(lilv_plugin_get_bundle_uri(host.plugin()), nullptr);
     const std::string result = path != nullptr ? path : "";
@@ -315,6 +320,7 @@ TEST(AccompanistBundle, WithoutAUsableModelItLogsWhyAndPlaysTheTemplate) {
         << host.log_messages()[0];
 
     host.control(symbols::tempo) = take::tempo_bpm;
+    paper_rule(host);
     ASSERT_EQ(host.control(symbols::model), accompanist::models::lstm);
     host.activate();
     queue(host, take::melody(first));
@@ -343,7 +349,10 @@ class AccompanistInLilv : public ::testing::TestWithParam<Periods> {
 protected:
     Lv2TestHost host{accompanist::uris::plugin, host_options(GetParam().input_offset)};
 
-    void SetUp() override { host.control(symbols::tempo) = take::tempo_bpm; }
+    void SetUp() override {
+        host.control(symbols::tempo) = take::tempo_bpm;
+        paper_rule(host);
+    }
     void run_to(std::uint64_t frame) { host.run(frame - host.clock(), GetParam().period); }
 };
 
@@ -422,6 +431,7 @@ TEST_P(AccompanistInLilv, LstmChordsAreTheEnginesChords) {
         model::LstmChordModel::load(resource("models") / accompanist::model_file);
     accompany::Settings settings;
     settings.tempo_bpm = take::tempo_bpm;
+    settings.harmony = accompany::Harmony::bar;
     accompany::Engine engine(take::sample_rate, settings, &lstm);
     const std::vector<Event> input = take::melody(first);
     std::vector<Event> expected;
@@ -445,6 +455,45 @@ TEST_P(AccompanistInLilv, LstmChordsAreTheEnginesChords) {
     EXPECT_EQ(strokes, (std::vector<std::int64_t>{first + take::bar, first + 2 * take::bar,
                                                   first + 3 * take::bar}));
     EXPECT_EQ(chords.size(), 18u);
+    EXPECT_EQ(host.allocations(), 0u);
+}
+
+// Listening, the plugin's default: bar 3 (G B D G) is heard under bar 2's C, and a corrective
+// stroke with a chord holding B follows within the bar; every event is the engine's with its
+// default settings.
+TEST_P(AccompanistInLilv, ListeningCorrectsAClashAsTheEngineDoes) {
+    host.control(symbols::listen) = 1.0f;
+    use_template(host);
+    host.activate();
+    queue(host, take::melody(first));
+    run_to(take_length);
+    const std::vector<Event> chords = take_midi(host, symbols::chords_out);
+
+    accompany::Settings settings;
+    settings.tempo_bpm = take::tempo_bpm;
+    settings.model = accompany::ModelChoice::template_baseline;
+    accompany::Engine engine(take::sample_rate, settings, nullptr);
+    const std::vector<Event> input = take::melody(first);
+    std::vector<Event> expected;
+    std::size_t next = 0;
+    for (std::int64_t start = 0; start < static_cast<std::int64_t>(take_length);
+         start += GetParam().period) {
+        std::vector<midi::MidiEvent> period;
+        for (; next < input.size() && input[next].frame < start + GetParam().period; ++next)
+            period.push_back(
+                {static_cast<std::uint32_t>(input[next].frame - start), 3, input[next].bytes});
+        engine.process(GetParam().period, period);
+        for (const midi::MidiEvent& m : engine.chords())
+            expected.push_back({start + m.frame, m.bytes});
+    }
+    EXPECT_EQ(chords, expected);
+    bool corrected = false;
+    for (const Event& e : chords)
+        if (e.on() && e.frame > first + 2 * take::bar && e.frame < first + 3 * take::bar &&
+            e.bytes[1] % 12 == 11)
+            corrected = true;
+    EXPECT_TRUE(corrected);
+    EXPECT_GE(engine.corrections(), 1u);
     EXPECT_EQ(host.allocations(), 0u);
 }
 
@@ -485,6 +534,7 @@ TEST_P(AccompanistInLilv, MovingEveryControlWhilePlayingAllocatesNothing) {
 /// notes) then sounds; takes what both outputs wrote so far.
 std::vector<Event> sound_bar_two(Lv2TestHost& host) {
     host.control(symbols::tempo) = take::tempo_bpm;
+    paper_rule(host);
     use_template(host);
     host.activate();
     queue(host, take::melody(first));
@@ -542,6 +592,7 @@ TEST(AccompanistLifecycle, ASmallOutputBufferDelaysButLosesNothing) {
     constexpr std::uint32_t event_size = sizeof(LV2_Atom_Event) + 8;
     Lv2TestHost host(accompanist::uris::plugin, host_options());
     host.control(symbols::tempo) = take::tempo_bpm;
+    paper_rule(host);
     use_template(host);
     host.set_output_capacity(symbols::chords_out, sizeof(LV2_Atom_Sequence) + 2 * event_size);
     host.activate();
@@ -594,6 +645,7 @@ TEST(AccompanistState, RestoredPropertiesApplyWhenTheHostKeepsNoPortValues) {
     const std::string session = saved_session();
     Lv2TestHost host(accompanist::uris::plugin, host_options());
     host.control(symbols::tempo) = take::tempo_bpm;
+    paper_rule(host);
     host.restore_state(session, false);
     EXPECT_EQ(host.control(symbols::key), 0.0f);
     EXPECT_EQ(host.control(symbols::model), accompanist::models::lstm);
@@ -617,6 +669,7 @@ TEST(AccompanistState, RestoringWithThePortsSetsTheControls) {
     EXPECT_EQ(host.control(symbols::key), 7.0f);
     EXPECT_EQ(host.control(symbols::model), accompanist::models::template_baseline);
     host.control(symbols::tempo) = take::tempo_bpm;
+    paper_rule(host);
     host.activate();
     queue(host, take::melody(first, 7));
     host.run(take_length, 256);
@@ -629,6 +682,7 @@ TEST(AccompanistState, MovingARestoredControlHandsItBackToThePort) {
     const std::string session = saved_session();
     Lv2TestHost host(accompanist::uris::plugin, host_options());
     host.control(symbols::tempo) = take::tempo_bpm;
+    paper_rule(host);
     host.restore_state(session, false);
     host.activate();
     host.run(64, 64);
