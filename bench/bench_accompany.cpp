@@ -48,8 +48,10 @@ std::vector<std::vector<midi::MidiEvent>> performance_blocks() {
     return blocks;
 }
 
-accompany::Settings settings() {
+/// Arg 0: listening (the default), arg 1: the paper's bar chord.
+accompany::Settings settings(std::int64_t rule = 0) {
     accompany::Settings s;
+    s.harmony = rule == 0 ? accompany::Harmony::listen : accompany::Harmony::bar;
     s.tempo_bpm = 100.0;
     s.decision = accompany::DecisionMode::anticipate;
     s.lead = 0.1;
@@ -57,8 +59,9 @@ accompany::Settings settings() {
 }
 
 /// The indices of the periods in which the engine decides a bar.
-std::vector<std::size_t> decision_periods(const std::vector<std::vector<midi::MidiEvent>>& blocks) {
-    accompany::Engine engine(kRate, settings(), &shipped_model());
+std::vector<std::size_t> decision_periods(const std::vector<std::vector<midi::MidiEvent>>& blocks,
+                                          std::int64_t rule) {
+    accompany::Engine engine(kRate, settings(rule), &shipped_model());
     std::vector<std::size_t> found;
     for (std::size_t i = 0; i < blocks.size(); ++i) {
         engine.process(kPeriod, blocks[i]);
@@ -70,12 +73,14 @@ std::vector<std::size_t> decision_periods(const std::vector<std::vector<midi::Mi
 
 void BM_EngineEveryPeriod(benchmark::State& state) {
     const auto blocks = performance_blocks();
-    auto engine = std::make_unique<accompany::Engine>(kRate, settings(), &shipped_model());
+    auto engine =
+        std::make_unique<accompany::Engine>(kRate, settings(state.range(0)), &shipped_model());
     std::size_t i = 0;
     for (auto _ : state) {
         if (i == blocks.size()) {
             state.PauseTiming();
-            engine = std::make_unique<accompany::Engine>(kRate, settings(), &shipped_model());
+            engine = std::make_unique<accompany::Engine>(kRate, settings(state.range(0)),
+                                                         &shipped_model());
             i = 0;
             state.ResumeTiming();
         }
@@ -84,16 +89,17 @@ void BM_EngineEveryPeriod(benchmark::State& state) {
     }
     state.counters["budget_us"] = 1e6 * kPeriod / kRate;
 }
-BENCHMARK(BM_EngineEveryPeriod);
+BENCHMARK(BM_EngineEveryPeriod)->Arg(0)->Arg(1);
 
 void BM_EngineBarLinePeriod(benchmark::State& state) {
     const auto blocks = performance_blocks();
-    const auto decisions = decision_periods(blocks);
+    const auto decisions = decision_periods(blocks, state.range(0));
     std::unique_ptr<accompany::Engine> engine;
     std::size_t next_decision = decisions.size(), i = 0;
     for (auto _ : state) {
         if (next_decision == decisions.size()) {
-            engine = std::make_unique<accompany::Engine>(kRate, settings(), &shipped_model());
+            engine = std::make_unique<accompany::Engine>(kRate, settings(state.range(0)),
+                                                         &shipped_model());
             next_decision = 0;
             i = 0;
         }
@@ -110,6 +116,6 @@ void BM_EngineBarLinePeriod(benchmark::State& state) {
     state.counters["budget_us"] = 1e6 * kPeriod / kRate;
     state.counters["bar_lines"] = static_cast<double>(decisions.size());
 }
-BENCHMARK(BM_EngineBarLinePeriod)->UseManualTime();
+BENCHMARK(BM_EngineBarLinePeriod)->Arg(0)->Arg(1)->UseManualTime();
 
 } // namespace

@@ -365,10 +365,11 @@ int judge_accompaniment(std::span<char* const> argv) {
               "bars that begin on a downbeat carrying a melody onset (within 30 ms) and end "
               "before two silent bars or a bar of another length. "
            << phrase_count << " phrases, " << bar_count
-           << " accompanied bars. Each phrase is played from a fresh engine (the first note is "
-              "beat 1 of bar 1, as a pianist starts), at 48 kHz in 64-frame periods, with the "
-              "default session's accompanist settings unless the row says otherwise; the robot's "
-              "required lead, "
+           << " accompanied bars. A song's phrases are played in order into one engine, as a "
+              "pianist plays the song through (each phrase's first note is beat 1 of bar 1, and "
+              "the engine remembers the song's bars from phrase to phrase), at 48 kHz in 64-frame "
+              "periods, with the default session's accompanist settings unless the row says "
+              "otherwise; the robot's required lead, "
            << lead_ms
            << ", is the robot plugin's at its defaults (125 Hz), measured on the simulated UR5. "
               "The first bar of each phrase has no chord and is not scored.\n\n"
@@ -395,21 +396,30 @@ int judge_accompaniment(std::span<char* const> argv) {
               "downbeat (what a listening window costs).\n\n"
            << summary << '\n'
            << outside_table
-           << "**Rows.** *Listening* is `Harmony::listen`, the default: the downbeat chord is "
-              "the one with the highest expected fit under the model's probabilities (keeping the "
-              "sounding chord unless another beats it by the change cost), every later stroke is "
-              "re-chosen from the bar heard so far, and a corrective stroke is added on the next "
-              "eighth when what was heard calls for another chord. *The paper's bar chord* is "
-              "`Harmony::bar`: the model's argmax at the bar line on every stroke. The HMM "
-              "learns its change rate per step and its chord bigram from the training songs' "
-              "labels; the majority class is the training songs' most frequent labelled chord ("
+           << "**Rows.** *Listening* is `Harmony::listen`, the default "
+              "([accompanist.md](accompanist.md), Listening): an HMM over the chords hears every "
+              "sixteenth (the chord model's probabilities weigh in at each bar line, and a bar "
+              "like one played before brings back what followed it), each stroke strikes the "
+              "chord with the highest expected fit for its step, and a clash is corrected on the "
+              "next sixteenth when the change pays for itself. *The paper's bar chord* is "
+              "`Harmony::bar`: the model's argmax at the bar line on every stroke. *Downbeat "
+              "window* rows let the downbeat stroke wait for the human's note (their gap column "
+              "is what that costs). The references: the *HMM forward filter* is the chooser's "
+              "harmony model alone (no chord model, no memory, no hysteresis; it may change chord "
+              "on any sixteenth); *repetition* plays the template on the bar that followed the "
+              "latest earlier bar like the one just played. The harmony model learns its change "
+              "rate per step and its chord bigram from the training songs' labels; the majority "
+              "class is the training songs' most frequent labelled chord ("
            << music::name(statistics.majority)
            << "); α (chord-tone share of the training "
               "melody) is "
            << fixed(statistics.model.chord_tone_share, 3) << ".\n\n"
-           << "Chooser tuning: evidence weight " << fixed(tuning.evidence_weight, 2)
-           << ", model weight β " << fixed(tuning.model_weight, 2) << ", recall weight "
-           << fixed(tuning.recall_weight, 2) << ", change cost " << fixed(tuning.change_cost, 3)
+           << "The chooser's tuning was chosen on the validation part (`--part validation`, "
+              "sweeping `--change-cost`, `--model-weight`, `--recall-weight` and "
+              "`--evidence-weight`), never on the test part: evidence weight "
+           << fixed(tuning.evidence_weight, 2) << ", model weight β "
+           << fixed(tuning.model_weight, 2) << ", recall weight " << fixed(tuning.recall_weight, 2)
+           << ", change cost " << fixed(tuning.change_cost, 3)
            << ". Strokes and corrections over all songs:\n\n"
            << "| engine row | strokes | corrective strokes |\n|---|---:|---:|\n";
     for (std::size_t r = 0; r < engines.size(); ++r)

@@ -1,5 +1,6 @@
 #include "judge/references.hpp"
 
+#include "accompany/bar_memory.hpp"
 #include "accompany/chord_chooser.hpp"
 #include "data/bar_examples.hpp"
 #include "data/melody_window.hpp"
@@ -162,34 +163,30 @@ FrameChords reference_chords(Reference reference, const data::Song& song, const 
     case Reference::hmm:
         return forward_filter(frames, statistics);
     case Reference::repetition: {
+        // The template on the bar that followed the latest earlier bar (anywhere before in the
+        // song) alike to the one just played, as accompany::BarMemory recalls it; without one,
+        // the template on the bar just played.
         const data::MelodyWindow window(song.melody);
         std::vector<music::BarTokens> tokens(phrase.end);
         for (std::size_t bar = 0; bar < phrase.end; ++bar)
             tokens[bar] = window.tokens(song.bars[bar].start);
         std::optional<music::Chord> previous;
         std::vector<unsigned> chords(phrase.end, 0U);
-        std::size_t found = 0, asked = 0;
         for (std::size_t bar = phrase.first + 1; bar < phrase.end; ++bar) {
-            std::optional<std::size_t> like;
+            std::optional<std::size_t> alike;
             if (!data::is_silent(tokens[bar - 1]))
-                for (std::size_t j = bar - 1; j-- > 1;) {
+                for (std::size_t j = bar - 1; j-- > 1 && !alike;) {
                     int same = 0;
-                    for (int s = 0; s < 16; ++s)
-                        same += tokens[j - 1][s] == tokens[bar - 1][s];
-                    if (same >= 14 && !data::is_silent(tokens[j])) {
-                        like = j;
-                        break;
-                    }
+                    for (std::size_t s = 0; s < music::kStepsPerBar; ++s)
+                        same += tokens[j - 1][s] == tokens[bar - 1][s] ? 1 : 0;
+                    if (same >= accompany::BarMemory::kAlikeSteps && !data::is_silent(tokens[j]))
+                        alike = j;
                 }
-            ++asked;
             const music::Chord c =
-                music::TemplateModel::predict(like ? tokens[*like] : tokens[bar - 1], previous);
-            found += like.has_value();
+                music::TemplateModel::predict(alike ? tokens[*alike] : tokens[bar - 1], previous);
             chords[bar] = mask_of(c);
             previous = c;
         }
-        (void)found;
-        (void)asked;
         return per_bar(frames, [&](std::size_t bar) { return chords[bar]; });
     }
     }

@@ -30,7 +30,8 @@ enum class Reference {
     label_previous,    ///< the previous bar's annotated chord again
     template_same,     ///< the template on the bar itself: sees the bar's future
     hmm,               ///< forward filter: duration-weighted emissions and a chord bigram (causal)
-    repetition,        ///< the template on the bar after the latest earlier bar like the last one
+    repetition,        ///< the template on the bar that followed the latest earlier bar alike to
+                       ///< the one just played (the engine's memory, alone; causal)
 };
 inline constexpr std::array<Reference, 8> kReferences = {Reference::annotated,
                                                          Reference::tonic,

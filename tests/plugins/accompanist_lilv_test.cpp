@@ -345,6 +345,23 @@ std::ostream& operator<<(std::ostream& out, const Periods& p) {
     return out;
 }
 
+// What accompany::Engine, run directly, writes on chords_out for the take in periods of `period`.
+std::vector<Event> engine_chords(accompany::Engine& engine, std::uint32_t period) {
+    const std::vector<Event> input = take::melody(first);
+    std::vector<Event> chords;
+    std::size_t next = 0;
+    for (std::int64_t start = 0; start < static_cast<std::int64_t>(take_length); start += period) {
+        std::vector<midi::MidiEvent> events;
+        for (; next < input.size() && input[next].frame < start + period; ++next)
+            events.push_back(
+                {static_cast<std::uint32_t>(input[next].frame - start), 3, input[next].bytes});
+        engine.process(period, events);
+        for (const midi::MidiEvent& m : engine.chords())
+            chords.push_back({start + m.frame, m.bytes});
+    }
+    return chords;
+}
+
 class AccompanistInLilv : public ::testing::TestWithParam<Periods> {
 protected:
     Lv2TestHost host{accompanist::uris::plugin, host_options(GetParam().input_offset)};
@@ -433,19 +450,7 @@ TEST_P(AccompanistInLilv, LstmChordsAreTheEnginesChords) {
     settings.tempo_bpm = take::tempo_bpm;
     settings.harmony = accompany::Harmony::bar;
     accompany::Engine engine(take::sample_rate, settings, &lstm);
-    const std::vector<Event> input = take::melody(first);
-    std::vector<Event> expected;
-    std::size_t next = 0;
-    for (std::int64_t start = 0; start < static_cast<std::int64_t>(take_length);
-         start += GetParam().period) {
-        std::vector<midi::MidiEvent> period;
-        for (; next < input.size() && input[next].frame < start + GetParam().period; ++next)
-            period.push_back(
-                {static_cast<std::uint32_t>(input[next].frame - start), 3, input[next].bytes});
-        engine.process(GetParam().period, period);
-        for (const midi::MidiEvent& m : engine.chords())
-            expected.push_back({start + m.frame, m.bytes});
-    }
+    const std::vector<Event> expected = engine_chords(engine, GetParam().period);
     EXPECT_EQ(chords, expected);
 
     std::vector<std::int64_t> strokes;
@@ -473,19 +478,7 @@ TEST_P(AccompanistInLilv, ListeningCorrectsAClashAsTheEngineDoes) {
     settings.tempo_bpm = take::tempo_bpm;
     settings.model = accompany::ModelChoice::template_baseline;
     accompany::Engine engine(take::sample_rate, settings, nullptr);
-    const std::vector<Event> input = take::melody(first);
-    std::vector<Event> expected;
-    std::size_t next = 0;
-    for (std::int64_t start = 0; start < static_cast<std::int64_t>(take_length);
-         start += GetParam().period) {
-        std::vector<midi::MidiEvent> period;
-        for (; next < input.size() && input[next].frame < start + GetParam().period; ++next)
-            period.push_back(
-                {static_cast<std::uint32_t>(input[next].frame - start), 3, input[next].bytes});
-        engine.process(GetParam().period, period);
-        for (const midi::MidiEvent& m : engine.chords())
-            expected.push_back({start + m.frame, m.bytes});
-    }
+    const std::vector<Event> expected = engine_chords(engine, GetParam().period);
     EXPECT_EQ(chords, expected);
     bool corrected = false;
     for (const Event& e : chords)
