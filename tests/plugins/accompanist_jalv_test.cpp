@@ -269,7 +269,8 @@ TEST_P(HumanMelodyUnderJalv, PlaysTheOfflineEnginesChords) {
     bool clean = false;
     std::int64_t start = 0;
     std::vector<jack::MidiEvent> chord_events;
-    for (int attempt = 0; attempt < attempts && !clean; ++attempt) {
+    int played = 0; // takes the plugin heard (it remembers the bars of each)
+    for (int attempt = 0; attempt < attempts && !clean; ++attempt, ++played) {
         ASSERT_TRUE(eventually([&] { return output(symbols::bar) == 0.0f; }, 30s)) << jalv.output();
         chords.drain();
         const std::size_t xruns = player.client().xruns();
@@ -289,17 +290,27 @@ TEST_P(HumanMelodyUnderJalv, PlaysTheOfflineEnginesChords) {
     for (const jack::MidiEvent& m : chord_events)
         recorded.push_back({static_cast<std::int64_t>(m.frame) - start, m.bytes});
 
-    // (1) The offline engine, the melody's first note-on lead_in frames after its start.
+    // (1) The offline engine, the melody's first note-on lead_in frames after its start, as many
+    // times as the plugin heard it (listening remembers the bars played before: a take played
+    // again is accompanied knowing the tune), each take after the last one's phrase ended.
     model::LstmChordModel lstm =
         model::LstmChordModel::load(resource("models") / accompanist::model_file);
     accompany::Engine engine(take::sample_rate, human_settings(human.bpm), &lstm);
-    std::vector<accompany::TimedMessage> input;
-    for (const Event& e : human.messages)
-        input.push_back({e.frame + lead_in, {0, 3, e.bytes}});
-    const accompany::OfflineRun run = accompany::run_offline(engine, input, period);
     std::vector<Event> expected;
-    for (const accompany::TimedMessage& m : run.chords)
-        expected.push_back({m.frame - lead_in, m.message.bytes});
+    std::vector<accompany::BarReport> reports; // the last take's, on its own frames
+    for (int take_number = 0; take_number < played; ++take_number) {
+        const std::int64_t origin = engine.now() + lead_in;
+        std::vector<accompany::TimedMessage> input;
+        for (const Event& e : human.messages)
+            input.push_back({e.frame + origin, {0, 3, e.bytes}});
+        const accompany::OfflineRun run = accompany::run_offline(engine, input, period);
+        expected.clear();
+        for (const accompany::TimedMessage& m : run.chords)
+            expected.push_back({m.frame - origin, m.message.bytes});
+        reports = run.reports;
+        for (accompany::BarReport& r : reports)
+            r.decided -= origin - lead_in;
+    }
     ASSERT_FALSE(expected.empty());
     EXPECT_EQ(recorded, expected);
 
@@ -322,7 +333,7 @@ TEST_P(HumanMelodyUnderJalv, PlaysTheOfflineEnginesChords) {
             onsets.push_back(e.frame);
     double sum = 0.0, worst = 0.0;
     int bars = 0;
-    for (const accompany::BarReport& r : run.reports) {
+    for (const accompany::BarReport& r : reports) {
         if (!r.played)
             continue;
         const auto stroke = std::find_if(recorded.begin(), recorded.end(), [&](const Event& e) {
