@@ -62,6 +62,7 @@ melodies have) is judged the same way in a second table, against the chords writ
   --evidence-weight W   the listening chooser's tuning (see core/accompany/chord_chooser.hpp)
   --model-weight B
   --recall-weight G
+  --hold-weight H
   --change-cost M
   --harmony-model       print the harmony model learnt from the training songs (as the C++
                         initialiser of accompany::HarmonyModel::pop909()) and stop
@@ -229,8 +230,8 @@ Corpus judge_corpus(std::span<const data::Song* const> songs, std::span<const En
 int judge_accompaniment(std::span<char* const> argv) {
     const Args args(argv,
                     {"--pop909", "--songs", "--part", "--limit", "--model", "--robot-lead",
-                     "--evidence-weight", "--model-weight", "--recall-weight", "--change-cost",
-                     "--summary-into", "--json", "-o", "--output"},
+                     "--evidence-weight", "--model-weight", "--recall-weight", "--hold-weight",
+                     "--change-cost", "--summary-into", "--json", "-o", "--output"},
                     {"--help", "-h", "--harmony-model"});
     if (args.has("--help") || args.has("-h")) {
         std::fputs(kUsage, stdout);
@@ -279,6 +280,7 @@ int judge_accompaniment(std::span<char* const> argv) {
     tuning.evidence_weight = args.number_or("--evidence-weight", tuning.evidence_weight, 0, 4);
     tuning.model_weight = args.number_or("--model-weight", tuning.model_weight, 0, 4);
     tuning.recall_weight = args.number_or("--recall-weight", tuning.recall_weight, 0, 4);
+    tuning.hold_weight = args.number_or("--hold-weight", tuning.hold_weight, 0, 1);
     tuning.change_cost = args.number_or("--change-cost", tuning.change_cost, 0, 16);
 
     const auto engine_row = [&](std::string name, auto change) {
@@ -415,11 +417,12 @@ int judge_accompaniment(std::span<char* const> argv) {
               "melody) is "
            << fixed(statistics.model.chord_tone_share, 3) << ".\n\n"
            << "The chooser's tuning was chosen on the validation part (`--part validation`, "
-              "sweeping `--change-cost`, `--model-weight`, `--recall-weight` and "
-              "`--evidence-weight`), never on the test part: evidence weight "
-           << fixed(tuning.evidence_weight, 2) << ", model weight β "
-           << fixed(tuning.model_weight, 2) << ", recall weight " << fixed(tuning.recall_weight, 2)
-           << ", change cost " << fixed(tuning.change_cost, 3)
+              "sweeping `--change-cost`, `--model-weight`, `--recall-weight`, `--hold-weight` "
+              "and `--evidence-weight`, and the bundled tunes beside it), never on the test "
+              "part: evidence weight "
+           << fixed(tuning.evidence_weight, 2) << ", hold weight " << fixed(tuning.hold_weight, 2)
+           << ", model weight β " << fixed(tuning.model_weight, 2) << ", recall weight "
+           << fixed(tuning.recall_weight, 2) << ", change cost " << fixed(tuning.change_cost, 3)
            << ". Strokes and corrections over all songs:\n\n"
            << "| engine row | strokes | corrective strokes |\n|---|---:|---:|\n";
     for (std::size_t r = 0; r < engines.size(); ++r)

@@ -38,10 +38,13 @@ ChordChooser::ChordChooser(const ChooserTuning& tuning, const HarmonyModel& harm
     tuning_.model_weight = finite_in(tuning.model_weight, d.model_weight, 0.0, 4.0);
     tuning_.change_cost = finite_in(tuning.change_cost, d.change_cost, 0.0, 16.0);
     tuning_.recall_weight = finite_in(tuning.recall_weight, d.recall_weight, 0.0, 4.0);
+    tuning_.hold_weight = finite_in(tuning.hold_weight, d.hold_weight, 0.0, 1.0);
     harmony_.chord_tone_share = finite_in(harmony.chord_tone_share, 0.7, 0.25, 0.99);
     const double a = harmony_.chord_tone_share;
     emit_in_ = std::pow(a / 3.0, tuning_.evidence_weight);
     emit_out_ = std::pow((1.0 - a) / 9.0, tuning_.evidence_weight);
+    hold_in_ = std::pow(a / 3.0, tuning_.evidence_weight * tuning_.hold_weight);
+    hold_out_ = std::pow((1.0 - a) / 9.0, tuning_.evidence_weight * tuning_.hold_weight);
     recall_in_ = std::pow(a / 3.0, tuning_.recall_weight);
     recall_out_ = std::pow((1.0 - a) / 9.0, tuning_.recall_weight);
     // remaining(s) = 1 + (1 - q(s+1)) remaining(s+1), round the bar until it settles.
@@ -64,6 +67,7 @@ void ChordChooser::reset() noexcept {
     expected_.reset();
     expected_next_.reset();
     mismatches_ = 0;
+    last_heard_ = music::kRest;
 }
 
 void ChordChooser::expect_next_bar(const std::optional<music::BarTokens>& tokens) noexcept {
@@ -106,12 +110,13 @@ void ChordChooser::transition(Belief& b, int into_step,
     b = next;
 }
 
-void ChordChooser::observe(Belief& b, music::Token token) const noexcept {
+void ChordChooser::observe(Belief& b, music::Token token, bool held) const noexcept {
     if (token == music::kRest || token >= music::kTokenValues)
         return;
     const unsigned bit = 1U << music::pitch_class(token);
+    const double in = held ? hold_in_ : emit_in_, out = held ? hold_out_ : emit_out_;
     for (std::size_t c = 0; c < kChords; ++c)
-        b[c] *= (music::pitch_class_mask(music::kAllChords[c]) & bit) != 0 ? emit_in_ : emit_out_;
+        b[c] *= (music::pitch_class_mask(music::kAllChords[c]) & bit) != 0 ? in : out;
     normalise(b);
 }
 
@@ -130,7 +135,8 @@ void ChordChooser::hear(music::Token token) noexcept {
     if (heard_ || token >= music::kTokenValues)
         return;
     heard_ = true;
-    observe(belief_, token);
+    observe(belief_, token, token == last_heard_);
+    last_heard_ = token;
     if (expected_ && (*expected_)[static_cast<std::size_t>(step_)] != token &&
         ++mismatches_ > kRecallMismatches)
         expected_.reset();
@@ -146,7 +152,7 @@ model::ChordProbabilities ChordChooser::forecast(int ahead,
         transition(b, into,
                    into == 0 && step_ + i == music::kStepsPerBar ? next_bar_prior : nullptr);
     }
-    observe(b, also);
+    observe(b, also, false);
     // What the passage played before says is coming, where it is known.
     const int target = step_ + steps;
     if (target < music::kStepsPerBar)

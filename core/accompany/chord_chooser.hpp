@@ -14,6 +14,9 @@ namespace duet::accompany {
 struct ChooserTuning {
     /// The exponent on each heard sixteenth's emission (1: each sixteenth is one observation).
     double evidence_weight = 1.0;
+    /// The exponent, relative to evidence_weight, on a sixteenth that holds the pitch class of
+    /// the one before: a held note is one note, so its later sixteenths say less than its first.
+    double hold_weight = 0.25;
     /// β: the exponent on the accompanist model's probabilities for a bar, multiplied into the
     /// harmony model's own forecast at that bar line (0: the model is not heard).
     double model_weight = 0.5;
@@ -21,7 +24,7 @@ struct ChooserTuning {
     /// another's expected fit, over the sixteenths a chord struck then is expected to sound before
     /// the harmony moves on, is higher by this many. The hysteresis that keeps chords from flipping
     /// back and forth, least where the harmony usually changes (a bar line) and most just before.
-    double change_cost = 1.75;
+    double change_cost = 1.5;
     /// The exponent on each sixteenth of a recalled passage (expect_next_bar), heard ahead as
     /// soft evidence for the half bar a choice is for (0: recall is not heard).
     double recall_weight = 1.5;
@@ -88,7 +91,8 @@ private:
     using Belief = std::array<double, music::kChordCount>;
     void transition(Belief& b, int into_step,
                     const model::ChordProbabilities* bar_prior) const noexcept;
-    void observe(Belief& b, music::Token token) const noexcept;
+    /// One heard sixteenth; `held`: it holds the pitch class of the one before.
+    void observe(Belief& b, music::Token token, bool held) const noexcept;
     /// The recalled sixteenths of `bar` (current or next) from `step` to the end of its half bar.
     void anticipate(Belief& b, const std::optional<music::BarTokens>& bar, int step) const noexcept;
 
@@ -96,6 +100,8 @@ private:
     HarmonyModel harmony_;
     double emit_in_ = 0.0, emit_out_ = 0.0;     ///< weighted emissions of a chord tone / another
     double recall_in_ = 1.0, recall_out_ = 1.0; ///< the same for a recalled sixteenth
+    double hold_in_ = 1.0, hold_out_ = 1.0;     ///< the same for a sixteenth that holds a note
+    music::Token last_heard_ = music::kRest;    ///< the step heard before
     std::optional<music::BarTokens> expected_, expected_next_;
     int mismatches_ = 0;
     /// The expected sixteenths a chord struck on each step sounds before the harmony changes.

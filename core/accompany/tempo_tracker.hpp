@@ -28,13 +28,14 @@ struct TempoTrackerTuning {
 /// it; else nowhere (an onset between the grid positions carries no reliable phase information and
 /// is skipped). Two beats or more after the last placed onset, the windows widen with metrical
 /// weight (beat, the middle of an even bar, the bar line) because timing errors add up over long
-/// notes and melodies land on strong beats after them: after a whole note whose tempo was misjudged by 20 % the next onset is still taken for
-/// the bar line it is, not for the beat beside it. The tempo is kept within a range around the
-/// prior (the musician set it), so a misplaced onset cannot make it run away. The onset's timing error then
-/// corrects both the phase a and the period T, weighted by their current uncertainties, and the
-/// reference moves to the onset's position. Uncertainty grows with the beats elapsed between
-/// onsets (phase_drift, period_drift), so after a pause the tracker trusts the next onsets more,
-/// and a sudden change of tempo is followed within a few onsets.
+/// notes and melodies land on strong beats after them: after a whole note whose tempo was misjudged
+/// by 20 % the next onset is still taken for the bar line it is, not for the beat beside it. The
+/// tempo is kept within a range around the prior (the musician set it), so a misplaced onset cannot
+/// make it run away. The onset's timing error then corrects both the phase a and the period T,
+/// weighted by their current uncertainties, and the reference moves to the onset's position.
+/// Uncertainty grows with the beats elapsed between onsets (phase_drift, period_drift), so after a
+/// pause the tracker trusts the next onsets more, and a sudden change of tempo is followed within a
+/// few onsets.
 ///
 /// Why this model: a Kalman filter on phase and period is the standard score-free tempo model of
 /// interactive accompaniment (the ACCompanion uses it besides adaptation-anticipation models); it
