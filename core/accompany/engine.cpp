@@ -403,6 +403,8 @@ void Engine::decide(std::int64_t frame) noexcept {
                 frame_at(std::max(tracker_.time_of(s.beats), decided_at_ + settings_.lead));
         }
         stroke_count_ = steps.count;
+        if (settings_.harmony == Harmony::listen)
+            find_downbeat_note(line);
     } else if (holding_) {
         // The next bar rests: the last stroke ends before its bar line.
         // The cue keeps mirroring the chord `lead` earlier, but cannot end before now.
@@ -425,6 +427,21 @@ void Engine::decide(std::int64_t frame) noexcept {
     next_ = r;
     if (!reports_.try_push(r))
         ++reports_dropped_;
+}
+
+void Engine::find_downbeat_note(double line) noexcept {
+    // A downbeat note that came before the decision (on time, or early within the tolerance).
+    const double from = line - settings_.tolerance;
+    const double now = decided_at_;
+    if (now < from)
+        return;
+    const std::size_t n = melody_.collect(from, now + 1e-9, now, scratch_);
+    for (std::size_t i = 0; i < n; ++i)
+        if (scratch_[i].on >= from && scratch_[i].on <= now) {
+            downbeat_onset_ = scratch_[i].on;
+            downbeat_token_ = music::encode_pitch(scratch_[i].pitch + key_.shift_to_c());
+            return;
+        }
 }
 
 music::Chord Engine::stroke_chord(std::size_t index) const noexcept {

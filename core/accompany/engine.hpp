@@ -71,7 +71,8 @@ struct Status {
 /// for another chord than the one sounding (past the chooser's hysteresis) a corrective stroke is
 /// added on the next sixteenth that the lead still allows (at most kMaxCorrections a bar, none on
 /// its last sixteenth). It also remembers the session's bars (BarMemory): when the bar just played
-/// is like one played before, the chooser expects the bar that followed it then. With a downbeat
+/// is like one played before, the chooser expects the bar that followed it then. A downbeat note
+/// that has sounded when the downbeat stroke is committed is heard with it; with a downbeat
 /// window the downbeat stroke waits up to that long for the human's
 /// downbeat note, and its chord then fits it. A bar whose previous bar was silent rests;
 /// a silence longer than phrase_end_bars ends the phrase (everything is released) and the next
@@ -121,8 +122,9 @@ public:
     [[nodiscard]] const TempoTracker& tracker() const noexcept { return tracker_; }
     [[nodiscard]] double sample_rate() const noexcept { return sample_rate_; }
 
-    /// How the listening chooser weighs the model and what it hears (Harmony::listen). Not for
-    /// the real-time thread while process() runs; the next bar uses it.
+    /// How the listening chooser weighs the model and what it hears (Harmony::listen). It starts
+    /// the chooser afresh (what it heard is forgotten), so set it before a performance; not from
+    /// the real-time thread while process() runs.
     void set_chooser_tuning(const ChooserTuning& tuning) noexcept {
         chooser_ = ChordChooser(tuning);
     }
@@ -162,6 +164,8 @@ private:
     void commit_stroke(std::size_t index, std::int64_t frame) noexcept;
     /// The chord stroke `index` strikes if committed now (Harmony::listen re-chooses it).
     music::Chord stroke_chord(std::size_t index) const noexcept;
+    /// The human's downbeat note for the bar whose line is at `line` s, if it came already.
+    void find_downbeat_note(double line) noexcept;
     /// After a heard step: adds a corrective stroke when the chooser calls for another chord.
     void consider_correction(double now) noexcept;
     /// The chord the human hears now, if any.

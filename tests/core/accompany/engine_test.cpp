@@ -289,16 +289,23 @@ std::vector<int> keys_at(const std::vector<test::TimedEvent>& events, std::int64
     return keys;
 }
 
-// C E G C | A A A A: bar 2's chord is C (heard in bar 1, and the template's pick from it). Its
-// first sixteenth is an A, which C does not hold: seven times likelier under a chord that holds it
-// (α/3 against (1 - α)/9), so after it the chooser's belief has left C for the chords holding A,
-// and a corrective stroke sounds on the very next sixteenth, step 1 (3.125 s). The paper's rule
-// keeps C for the whole bar.
+// C E G C | A A A A: bar 2's chord is C (heard in bar 1, and the template's pick from it) when
+// its downbeat A comes 20 ms late, after the downbeat stroke. Its first sixteenth is then an A,
+// which C does not hold: seven times likelier under a chord that holds it (α/3 against
+// (1 - α)/9), so after it the chooser's belief has left C for the chords holding A, and a
+// corrective stroke sounds on the very next sixteenth, step 1 (3.125 s). The paper's rule keeps C
+// for the whole bar.
 const std::vector<int> kClash = {60, 64, 67, 72, 69, 69, 69, 69};
+
+std::vector<midi::Note> late_downbeat() {
+    auto notes = quarter_notes(kClash, 120.0);
+    notes[4].on += 0.02;
+    return notes;
+}
 
 TEST(Listening, ACorrectiveStrokeFollowsAClashOnTheNextSixteenth) {
     Engine engine(kRate, listening_settings(), nullptr);
-    const auto run = perform(engine, note_events(quarter_notes(kClash, 120.0), kRate), frame(10.0));
+    const auto run = perform(engine, note_events(late_downbeat(), kRate), frame(10.0));
     const auto strokes = stroke_frames(run.chords);
     ASSERT_GE(strokes.size(), 2u);
     EXPECT_EQ(strokes[0], frame(3.0));
@@ -318,12 +325,25 @@ TEST(Listening, ACorrectiveStrokeFollowsAClashOnTheNextSixteenth) {
     EXPECT_EQ(sounding, 0);
 
     Engine paper(kRate, template_settings(), nullptr);
-    const auto bar = perform(paper, note_events(quarter_notes(kClash, 120.0), kRate), frame(10.0));
+    const auto bar = perform(paper, note_events(late_downbeat(), kRate), frame(10.0));
     const auto paper_strokes = stroke_frames(bar.chords);
     ASSERT_GE(paper_strokes.size(), 1u);
     EXPECT_EQ(paper_strokes[0], frame(3.0));
     EXPECT_TRUE(paper_strokes.size() == 1 || paper_strokes[1] >= frame(5.0));
     EXPECT_EQ(paper.corrections(), 0u);
+}
+
+// The same A on time: it has sounded when the downbeat stroke is committed, so the downbeat's
+// chord already holds it, and nothing needs correcting.
+TEST(Listening, ADownbeatNoteAlreadyHeardChoosesTheDownbeatChord) {
+    Engine engine(kRate, listening_settings(), nullptr);
+    const auto run = perform(engine, note_events(quarter_notes(kClash, 120.0), kRate), frame(10.0));
+    const auto strokes = stroke_frames(run.chords);
+    ASSERT_GE(strokes.size(), 1u);
+    EXPECT_EQ(strokes[0], frame(3.0));
+    const auto keys = keys_at(run.chords, frame(3.0));
+    EXPECT_NE(std::find(keys.begin(), keys.end(), 57), keys.end()); // A3
+    EXPECT_EQ(engine.corrections(), 0u);
 }
 
 TEST(Listening, AHarmonyThatFitsIsNotStruckAgain) {
