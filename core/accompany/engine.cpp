@@ -452,7 +452,11 @@ music::Chord Engine::stroke_chord(std::size_t index) const noexcept {
         index == 0 && downbeat_onset_ != -kNoTime ? downbeat_token_ : music::kRest;
     // Steps from what the chooser has reached to the stroke's step (committed `lead` early).
     const int ahead = (strokes_bar_ - bar_) * music::kStepsPerBar + s.step - chooser_.step();
-    return chooser_.choose(sounding(), std::max(ahead, 0),
+    // Against the chord sounding, or, with none, the one decided for the bar (the cue announced
+    // it): another must pay the change cost either way.
+    const std::optional<music::Chord> reference =
+        holding_ ? held_chord_ : std::optional<music::Chord>(next_.chord);
+    return chooser_.choose(reference, std::max(ahead, 0),
                            strokes_bar_ > bar_ ? &next_.probabilities : nullptr, also);
 }
 

@@ -293,8 +293,8 @@ std::vector<int> keys_at(const std::vector<test::TimedEvent>& events, std::int64
 // its downbeat A comes 20 ms late, after the downbeat stroke. Its first sixteenth is then an A,
 // which C does not hold: seven times likelier under a chord that holds it (α/3 against
 // (1 - α)/9), so after it the chooser's belief has left C for the chords holding A, and a
-// corrective stroke sounds on the very next sixteenth, step 1 (3.125 s). The paper's rule keeps C
-// for the whole bar.
+// corrective stroke sounds on the very next sixteenth, step 1 (about 3.125 s). The paper's rule
+// keeps C for the whole bar.
 const std::vector<int> kClash = {60, 64, 67, 72, 69, 69, 69, 69};
 
 std::vector<midi::Note> late_downbeat() {
@@ -310,8 +310,10 @@ TEST(Listening, ACorrectiveStrokeFollowsAClashOnTheNextSixteenth) {
     ASSERT_GE(strokes.size(), 2u);
     EXPECT_EQ(strokes[0], frame(3.0));
     EXPECT_EQ(keys_at(run.chords, frame(3.0)), (std::vector<int>{48, 52, 55})); // C
-    EXPECT_EQ(strokes[1], frame(3.125));
-    const auto corrected = keys_at(run.chords, frame(3.125));
+    // The next sixteenth of the tracked beat: the late A moves the tracker's grid a little later.
+    EXPECT_GE(strokes[1], frame(3.125));
+    EXPECT_LT(strokes[1], frame(3.2));
+    const auto corrected = keys_at(run.chords, strokes[1]);
     EXPECT_NE(std::find(corrected.begin(), corrected.end(), 57), corrected.end()); // A3
     EXPECT_EQ(engine.corrections(), 1u);
     EXPECT_EQ(engine.chords_rechosen(), 1u);
@@ -329,7 +331,8 @@ TEST(Listening, ACorrectiveStrokeFollowsAClashOnTheNextSixteenth) {
     const auto paper_strokes = stroke_frames(bar.chords);
     ASSERT_GE(paper_strokes.size(), 1u);
     EXPECT_EQ(paper_strokes[0], frame(3.0));
-    EXPECT_TRUE(paper_strokes.size() == 1 || paper_strokes[1] >= frame(5.0));
+    // Nothing more within bar 2 (the late A moves the tracked bar line by a few milliseconds).
+    EXPECT_TRUE(paper_strokes.size() == 1 || paper_strokes[1] >= frame(4.95));
     EXPECT_EQ(paper.corrections(), 0u);
 }
 
