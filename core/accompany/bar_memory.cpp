@@ -10,14 +10,14 @@ bool silent(const music::BarTokens& bar) noexcept {
     return std::all_of(bar.begin(), bar.end(), [](music::Token t) { return t == music::kRest; });
 }
 
-int equal_steps(const music::BarTokens& a, const music::BarTokens& b) noexcept {
+} // namespace
+
+bool BarMemory::alike(const music::BarTokens& a, const music::BarTokens& b) noexcept {
     int same = 0;
     for (std::size_t s = 0; s < a.size(); ++s)
         same += a[s] == b[s] ? 1 : 0;
-    return same;
+    return same >= kAlikeSteps;
 }
-
-} // namespace
 
 void BarMemory::clear() noexcept {
     next_ = 0;
@@ -44,7 +44,7 @@ BarMemory::recall_after(const music::BarTokens& last) const noexcept {
         const Entry& successor = at(age - 1);
         if (successor.opens_phrase || silent(candidate.tokens))
             continue;
-        if (equal_steps(candidate.tokens, last) >= kAlikeSteps)
+        if (alike(candidate.tokens, last))
             return successor.tokens;
     }
     return std::nullopt;

@@ -27,6 +27,8 @@ public:
     [[nodiscard]] std::optional<music::BarTokens>
     recall_after(const music::BarTokens& last) const noexcept;
     [[nodiscard]] std::size_t size() const noexcept { return count_; }
+    /// At least kAlikeSteps of the two bars' tokens are equal.
+    [[nodiscard]] static bool alike(const music::BarTokens& a, const music::BarTokens& b) noexcept;
 
 private:
     struct Entry {

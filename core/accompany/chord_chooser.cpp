@@ -29,6 +29,17 @@ void normalise(std::array<double, kChords>& b) noexcept {
         v /= total;
 }
 
+/// Multiplies the belief by the emission of one melody sixteenth: `in` for the chords holding its
+/// pitch class, `out` for the others. Rests and tokens over 12 observe nothing.
+void emit(std::array<double, kChords>& b, music::Token token, double in, double out) noexcept {
+    if (token == music::kRest || token >= music::kTokenValues)
+        return;
+    const unsigned bit = 1U << music::pitch_class(token);
+    for (std::size_t c = 0; c < kChords; ++c)
+        b[c] *= (music::pitch_class_mask(music::kAllChords[c]) & bit) != 0 ? in : out;
+    normalise(b);
+}
+
 } // namespace
 
 ChordChooser::ChordChooser(const ChooserTuning& tuning, const HarmonyModel& harmony) noexcept
@@ -79,16 +90,8 @@ void ChordChooser::anticipate(Belief& b, const std::optional<music::BarTokens>& 
     if (!bar || !(tuning_.recall_weight > 0.0))
         return;
     const int end = step < music::kStepsPerBar / 2 ? music::kStepsPerBar / 2 : music::kStepsPerBar;
-    for (int s = step; s < end; ++s) {
-        const music::Token t = (*bar)[static_cast<std::size_t>(s)];
-        if (t == music::kRest || t >= music::kTokenValues)
-            continue;
-        const unsigned bit = 1U << music::pitch_class(t);
-        for (std::size_t c = 0; c < kChords; ++c)
-            b[c] *= (music::pitch_class_mask(music::kAllChords[c]) & bit) != 0 ? recall_in_
-                                                                               : recall_out_;
-        normalise(b);
-    }
+    for (int s = step; s < end; ++s)
+        emit(b, (*bar)[static_cast<std::size_t>(s)], recall_in_, recall_out_);
 }
 
 void ChordChooser::transition(Belief& b, int into_step,
@@ -111,13 +114,7 @@ void ChordChooser::transition(Belief& b, int into_step,
 }
 
 void ChordChooser::observe(Belief& b, music::Token token, bool held) const noexcept {
-    if (token == music::kRest || token >= music::kTokenValues)
-        return;
-    const unsigned bit = 1U << music::pitch_class(token);
-    const double in = held ? hold_in_ : emit_in_, out = held ? hold_out_ : emit_out_;
-    for (std::size_t c = 0; c < kChords; ++c)
-        b[c] *= (music::pitch_class_mask(music::kAllChords[c]) & bit) != 0 ? in : out;
-    normalise(b);
+    emit(b, token, held ? hold_in_ : emit_in_, held ? hold_out_ : emit_out_);
 }
 
 void ChordChooser::enter(int step, const model::ChordProbabilities* bar_prior) noexcept {

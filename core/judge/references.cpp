@@ -175,13 +175,10 @@ FrameChords reference_chords(Reference reference, const data::Song& song, const 
         for (std::size_t bar = phrase.first + 1; bar < phrase.end; ++bar) {
             std::optional<std::size_t> alike;
             if (!data::is_silent(tokens[bar - 1]))
-                for (std::size_t j = bar - 1; j-- > 1 && !alike;) {
-                    int same = 0;
-                    for (std::size_t s = 0; s < music::kStepsPerBar; ++s)
-                        same += tokens[j - 1][s] == tokens[bar - 1][s] ? 1 : 0;
-                    if (same >= accompany::BarMemory::kAlikeSteps && !data::is_silent(tokens[j]))
+                for (std::size_t j = bar - 1; j-- > 1 && !alike;)
+                    if (accompany::BarMemory::alike(tokens[j - 1], tokens[bar - 1]) &&
+                        !data::is_silent(tokens[j]))
                         alike = j;
-                }
             const music::Chord c =
                 music::TemplateModel::predict(alike ? tokens[*alike] : tokens[bar - 1], previous);
             chords[bar] = mask_of(c);
