@@ -33,6 +33,10 @@ target_compile_options(duet_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror)
 if(DUET_SANITIZERS)
     add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
     add_link_options(-fsanitize=address,undefined)
+    # Whatever the build type: -O1, AddressSanitizer's usual level, and line tables only (its
+    # reports keep file:line). About half the compile time of -O2 -g with ASan on this code
+    # (docs/benchmarks.md, "Build and test"); tests/ builds its own sources at -O0.
+    add_compile_options(-O1 -g1)
 endif()
 if(DUET_FUZZERS)
     # Instrument everything for coverage; only the fuzz executables link the fuzzer main.
@@ -43,6 +47,9 @@ endif()
 if(DUET_BUILD_TESTS)
     enable_testing()
 endif()
+
+# Everything installed belongs to the `duet` package unless it names its component (packaging/).
+set(CMAKE_INSTALL_DEFAULT_COMPONENT_NAME duet)
 
 add_subdirectory(core)
 add_subdirectory(plugins)

@@ -1,11 +1,24 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# With the sanitizers, the tests' own sources (fixtures, assertions) at -O0: they only call the code
+# under test, which keeps its -O1; this halves their compile time again.
+if(DUET_SANITIZERS)
+    add_compile_options(-O0)
+endif()
+
 # Shared test support (the private JACK server fixture and helpers).
 add_subdirectory(support)
 
 # Modules with code for real-time threads: their tests count allocations.
 set(DUET_REAL_TIME_MODULES model metrics accompany robot rtde)
+
+# How the tests share the machine. `./run test` runs ctest with twice as many jobs as cores: most
+# tests that take long wait in real time (a melody played on a private JACK server), so they run
+# side by side, each on its own server. A test that keeps a core busy throughout (POP909, the
+# planner's and the safety's property tests, training) takes two of those jobs (PROCESSORS 2), so
+# such tests never run more than one per core. The arm's tests run alone (RUN_SERIAL).
+set(DUET_CPU_BOUND_MODULES data model judge robot)
 
 # One test executable per core module, from the files in tests/core/<module>/.
 foreach(module IN LISTS DUET_CORE_MODULES)
@@ -19,8 +32,13 @@ foreach(module IN LISTS DUET_CORE_MODULES)
         if(module STREQUAL "arm")
             set(serial TRUE)
         endif()
+        set(processors 1)
+        if(module IN_LIST DUET_CPU_BOUND_MODULES)
+            set(processors 2)
+        endif()
         gtest_discover_tests(duet_test_${module} DISCOVERY_TIMEOUT 30
-                             PROPERTIES LABELS ${module} RUN_SERIAL ${serial})
+                             PROPERTIES LABELS ${module} RUN_SERIAL ${serial}
+                                        PROCESSORS ${processors})
         if(module IN_LIST DUET_REAL_TIME_MODULES)
             target_link_libraries(duet_test_${module} PRIVATE duet_allocation_counter)
         endif()

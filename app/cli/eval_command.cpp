@@ -44,7 +44,7 @@ GUI built, it also draws confusion-*.png next to the report.
 
   --pop909 DIR          the data set (required)
   --model FILE          an LSTM model file (repeatable)
-  --train-log FILE      a training log (the `duet-cli train` command line, then its output),
+  --train-log FILE      a training log (the `duet-train` command line, then its output),
                         quoted in the report: its first 3 and last 3 lines (repeatable)
   -o, --output FILE     the report to write (required)
 )";

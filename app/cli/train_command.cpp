@@ -1,5 +1,6 @@
-// duet-cli train: train the chord LSTM on POP909 with LibTorch and export it as a model file.
-// Built only with DUET_BUILD_TRAINING.
+// duet-train: train the chord LSTM on POP909 with LibTorch and export it as a model file. Its own
+// program (and package), built only with DUET_BUILD_TRAINING, so that duet and duet-cli do not
+// depend on LibTorch.
 #include "args.hpp"
 #include "command.hpp"
 #include "data/pop909.hpp"
@@ -21,7 +22,7 @@ namespace duet::cli {
 namespace {
 
 constexpr const char* kUsage =
-    R"(usage: duet-cli train --pop909 DIR --task TASK --split SPLIT -o FILE [options]
+    R"(usage: duet-train --pop909 DIR --task TASK --split SPLIT -o FILE [options]
 
 Trains the chord LSTM (one-hot tokens -> stacked LSTM -> dense(7)) on POP909 with Adam (lr 1e-3,
 batch 256) and cross-entropy, keeps the epoch with the lowest validation loss and writes it in the

@@ -8,11 +8,15 @@
 #include "engine/session.hpp"
 #include "engine/supervisor.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <csignal>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
+#include <set>
 #include <string>
 #include <thread>
 
@@ -30,7 +34,7 @@ void on_signal(int) {
 /// last chord), or Ctrl-C; when the server goes away, waits for it to return and reopens the
 /// session as it was (a melody then starts again from the beginning).
 int run_supervised(const engine::Session& session, engine::RehearsalOptions options, double seconds,
-                   const std::optional<std::string>& save_to) {
+                   bool loop, const std::optional<std::string>& save_to) {
     using namespace duet::engine;
     using clock = std::chrono::steady_clock;
     Supervisor supervisor(session, std::move(options));
@@ -38,8 +42,10 @@ int run_supervised(const engine::Session& session, engine::RehearsalOptions opti
     std::signal(SIGTERM, on_signal);
     const auto began = clock::now();
     std::optional<clock::time_point> melody_done;
+    std::uint32_t playbacks = 0; // the player's playbacks once the latest start is taken up
     const auto start = [&] {
         if (Rehearsal* r = supervisor.rehearsal(); r && r->player()) {
+            playbacks = r->player()->playbacks() + 1;
             r->start_player(0.5);
             std::printf("playing %s\n", r->melody_path().string().c_str());
         }
@@ -53,16 +59,24 @@ int run_supervised(const engine::Session& session, engine::RehearsalOptions opti
         if (event == Supervisor::Event::restored)
             start();
         const double elapsed = std::chrono::duration<double>(clock::now() - began).count();
-        if (seconds > 0.0 && elapsed >= seconds)
-            break;
+        const bool time_up = seconds > 0.0 && elapsed >= seconds;
         Rehearsal* r = supervisor.rehearsal();
-        if (seconds == 0.0 && r && r->player()) {
-            if (!melody_done && r->player()->finished())
+        if (time_up && !(loop && r && r->player()))
+            break;
+        if ((seconds == 0.0 || loop) && r && r->player()) {
+            if (!melody_done && r->player()->playbacks() >= playbacks && r->player()->finished())
                 melody_done = clock::now();
             const double bar = 60.0 / r->melody_bpm() * r->beats_per_bar();
-            if (melody_done &&
-                std::chrono::duration<double>(clock::now() - *melody_done).count() >= 2.0 * bar)
+            const double since =
+                melody_done ? std::chrono::duration<double>(clock::now() - *melody_done).count()
+                            : 0.0;
+            // A loop begins no playback once the seconds are up: it ends like a single one.
+            if (loop && !time_up && melody_done && since >= bar) {
+                start();
+                melody_done.reset();
+            } else if ((!loop || time_up) && melody_done && since >= 2.0 * bar) {
                 break;
+            }
         }
         std::this_thread::sleep_for(std::chrono::milliseconds(50));
     }
@@ -72,6 +86,20 @@ int run_supervised(const engine::Session& session, engine::RehearsalOptions opti
         std::printf("saved the session to %s\n", save_to->c_str());
     }
     return 0;
+}
+
+/// The bars of the player's melody that hold an onset, on the grid of its written tempo from its
+/// first note (the meter's bars).
+int bars_with_onsets(const engine::Rehearsal& rehearsal) {
+    const auto& notes = rehearsal.performance();
+    if (notes.empty())
+        return 0;
+    const double bar = 60.0 / rehearsal.melody_bpm() * rehearsal.beats_per_bar();
+    const double first = notes.front().on;
+    std::set<long> bars;
+    for (const midi::Note& n : notes)
+        bars.insert(std::lround(std::floor((n.on - first) / bar + 1e-6)));
+    return static_cast<int>(bars.size());
 }
 
 } // namespace
@@ -94,6 +122,7 @@ int run_headless(const Arguments& args) {
 
     PlayOptions play;
     play.seconds = args.seconds();
+    play.loop = args.has("--loop");
     RehearsalOptions options = rehearsal_options(args);
     options.say = [](const std::string& line) {
         std::printf("%s\n", line.c_str());
@@ -117,7 +146,8 @@ int run_headless(const Arguments& args) {
     }
 
     if (args.has("--session") && play.take_dir.empty())
-        return run_supervised(session, options, play.seconds, args.value("--save-session"));
+        return run_supervised(session, options, play.seconds, play.loop,
+                              args.value("--save-session"));
 
     Rehearsal rehearsal(session, options);
     std::signal(SIGINT, on_signal);
@@ -133,11 +163,28 @@ int run_headless(const Arguments& args) {
         return 1;
     }
     if (result.take_written) {
-        std::printf("take: %zu melody notes, %zu chord notes\n", result.take.melody.size(),
-                    result.take.chords.size());
+        // A note the recorder saw start and never saw end is still sounding: at the end of a
+        // take (its last chord over) it is a stuck note.
+        const auto sounding = [](const std::vector<midi::Note>& notes) {
+            return std::count_if(notes.begin(), notes.end(),
+                                 [](const midi::Note& n) { return n.off <= n.on; });
+        };
+        std::printf("take: %zu melody notes, %zu chord notes, %td still sounding at the end\n",
+                    result.take.melody.size(), result.take.chords.size(),
+                    sounding(result.take.melody) + sounding(result.take.chords));
         for (const char* symbol : {"bars_measured", "mean_abs_tg", "si", "mae"})
             if (const auto it = result.take.meter.find(symbol); it != result.take.meter.end())
                 std::printf("meter: %s = %g\n", symbol, it->second);
+        if (const auto it = result.take.accompanist.find("bar");
+            it != result.take.accompanist.end())
+            std::printf("accompanist: bar = %g\n", it->second);
+        if (const jack::MidiPlayer* player = rehearsal.player()) {
+            const int bars = bars_with_onsets(rehearsal);
+            std::printf("player: %u playbacks of %d bars, %u bars played, %zu late events, %zu "
+                        "dropped\n",
+                        player->playbacks(), bars, player->playbacks() * bars,
+                        player->late_events(), player->dropped_events());
+        }
         std::printf("wrote %s\nwrote %s\n", result.files.midi.string().c_str(),
                     result.files.json.string().c_str());
         if (!result.files.wav.empty())

@@ -7,6 +7,7 @@
 #include "score/melody_file.hpp"
 
 #include <chrono>
+#include <cstdint>
 #include <cstdlib>
 #include <memory>
 #include <optional>
@@ -74,7 +75,13 @@ PlayResult play_headless(Rehearsal& rehearsal, const PlayOptions& options,
         start = recorder->now(); // a live take: from now
     const auto began = clock::now();
     const double bar = 60.0 / rehearsal.melody_bpm() * rehearsal.beats_per_bar();
+    const auto seconds_since = [](clock::time_point t) {
+        return std::chrono::duration<double>(clock::now() - t).count();
+    };
+    jack::MidiPlayer* player = rehearsal.player();
     std::optional<clock::time_point> finished_at;
+    std::optional<clock::time_point> stopped_at; // a loop's end
+    std::uint32_t playbacks = 1; // started; a restart counts once the process thread takes it
     for (;;) {
         if (stop && *stop)
             break;
@@ -82,19 +89,29 @@ PlayResult play_headless(Rehearsal& rehearsal, const PlayOptions& options,
             result.problem = "the JACK server went away: " + rehearsal.server_problem();
             return result;
         }
-        const double elapsed = std::chrono::duration<double>(clock::now() - began).count();
-        if (options.seconds > 0.0) {
-            if (elapsed >= options.seconds)
-                break;
-        } else if (rehearsal.player()) {
-            if (!finished_at && rehearsal.player()->finished())
-                finished_at = clock::now();
-            if (finished_at &&
-                std::chrono::duration<double>(clock::now() - *finished_at).count() >= 2.0 * bar)
-                break;
-        }
         if (recorder)
             recorder->poll();
+        if (player && !finished_at && player->playbacks() >= playbacks && player->finished())
+            finished_at = clock::now();
+        if (stopped_at) {
+            if (seconds_since(*stopped_at) >= 2.0 * bar)
+                break;
+        } else if (options.loop && player) {
+            // No playback begins once the seconds are up; the one playing goes to its end.
+            const bool time_up = options.seconds > 0.0 && seconds_since(began) >= options.seconds;
+            if (finished_at && time_up) {
+                stopped_at = finished_at;
+            } else if (finished_at && seconds_since(*finished_at) >= bar) {
+                player->start_next_period();
+                ++playbacks;
+                finished_at.reset();
+            }
+        } else if (options.seconds > 0.0) {
+            if (seconds_since(began) >= options.seconds)
+                break;
+        } else if (finished_at && seconds_since(*finished_at) >= 2.0 * bar) {
+            break;
+        }
         std::this_thread::sleep_for(std::chrono::milliseconds(50));
     }
     result.completed = true;

@@ -28,6 +28,10 @@ struct PlayOptions {
     /// Stop after this many seconds; 0: when the player has finished and the last chord has
     /// sounded (two bars after the melody's end), or never without a player.
     double seconds = 0.0;
+    /// Play the melody again one bar after each end; once `seconds` are up no playback begins,
+    /// and the run ends two bars after the end of the one playing (its last chord), as without
+    /// a loop. With `seconds` 0, until `stop`.
+    bool loop = false;
     /// Record the take (what feeds the accompanist, and its chords) and write it here; empty: no
     /// take. Without a player the take starts when the run does.
     std::filesystem::path take_dir;

@@ -1,6 +1,7 @@
 #include "nsm/nsm_client.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
@@ -9,9 +10,6 @@
 #include <utility>
 
 #include <lo/lo.h>
-#include <netdb.h>
-#include <poll.h>
-#include <sys/socket.h>
 #include <unistd.h>
 
 namespace duet::nsm {
@@ -21,21 +19,8 @@ namespace {
 /// At most this many datagrams per poll(), so a flood cannot hold the caller.
 constexpr int max_messages_per_poll = 4096;
 
-/// liblo reports malformed datagrams here; they are dropped, and nothing is printed.
-void ignore_error(int, const char*, const char*) {}
-
-void resolve_or_throw(const std::string& url, const ServerUrl& parsed) {
-    addrinfo hints{};
-    hints.ai_family = AF_UNSPEC;
-    hints.ai_socktype = SOCK_DGRAM;
-    addrinfo* found = nullptr;
-    const std::string port = std::to_string(parsed.port);
-    const int status = ::getaddrinfo(parsed.host.c_str(), port.c_str(), &hints, &found);
-    if (status != 0)
-        throw UrlError("bad NSM_URL '" + url + "': cannot resolve host '" + parsed.host +
-                       "': " + ::gai_strerror(status));
-    ::freeaddrinfo(found);
-}
+/// The largest UDP payload.
+constexpr std::size_t max_datagram = 65536;
 
 // liblo's argument pointers point into the datagram, 4-byte aligned, while lo_arg is a union with
 // 8-byte members: read them through byte pointers, never through lo_arg's members.
@@ -49,21 +34,18 @@ std::int32_t int_arg(const lo_arg* argument) {
     return value;
 }
 
-bool readable(int fd) {
-    pollfd entry{fd, POLLIN, 0};
-    return ::poll(&entry, 1, 0) > 0 && (entry.revents & POLLIN) != 0;
-}
-
 } // namespace
 
-/// The liblo method handlers; each returns 0 (handled) so no later method sees the message.
+/// The handlers of the manager's messages. Each is called only for its exact path and types.
 struct Client::Callbacks {
-    static Client& self(void* data) { return *static_cast<Client*>(data); }
-
     static void send(Client& client, const char* path, lo_message message) {
-        lo_send_message_from(static_cast<lo_address>(client.address_),
-                             static_cast<lo_server>(client.server_), path, message);
+        std::size_t size = 0;
+        void* bytes = lo_message_serialise(message, path, nullptr, &size);
         lo_message_free(message);
+        if (bytes == nullptr)
+            return;
+        client.socket_->send({static_cast<const std::byte*>(bytes), size});
+        std::free(bytes);
     }
 
     static void reply(Client& client, const char* request, const Result& result,
@@ -91,11 +73,9 @@ struct Client::Callbacks {
         }
     }
 
-    static int announce_reply(const char*, const char*, lo_arg** argv, int, lo_message,
-                              void* data) {
-        Client& client = self(data);
+    static void announce_reply(Client& client, lo_arg** argv) {
         if (std::string_view(string_arg(argv[0])) != path::announce)
-            return 0;
+            return;
         client.server_message_ = string_arg(argv[1]);
         client.manager_name_ = string_arg(argv[2]);
         client.server_capabilities_ = string_arg(argv[3]);
@@ -103,20 +83,16 @@ struct Client::Callbacks {
         client.announced_ = true;
         client.send_gui_state();
         client.send_dirty_state();
-        return 0;
     }
 
-    static int error_reply(const char*, const char*, lo_arg** argv, int, lo_message, void* data) {
-        Client& client = self(data);
+    static void error_reply(Client& client, lo_arg** argv) {
         if (std::string_view(string_arg(argv[0])) != path::announce)
-            return 0;
+            return;
         client.announce_error_ = ServerError{int_arg(argv[1]), string_arg(argv[2])};
         client.announced_ = false;
-        return 0;
     }
 
-    static int open(const char*, const char*, lo_arg** argv, int, lo_message, void* data) {
-        Client& client = self(data);
+    static void open(Client& client, lo_arg** argv) {
         const std::string project_path = string_arg(argv[0]);
         const std::string display_name = string_arg(argv[1]);
         const std::string client_id = string_arg(argv[2]);
@@ -131,11 +107,9 @@ struct Client::Callbacks {
             client.client_id_ = client_id;
         }
         reply(client, path::open, result, "Opened.");
-        return 0;
     }
 
-    static int save(const char*, const char*, lo_arg**, int, lo_message, void* data) {
-        Client& client = self(data);
+    static void save(Client& client, lo_arg**) {
         const Result result = run(
             [&] { return client.handlers_.save ? client.handlers_.save() : Result::success(); });
         if (result.ok) {
@@ -144,12 +118,10 @@ struct Client::Callbacks {
             client.server_thinks_dirty_ = false;
         }
         reply(client, path::save, result, "Saved.");
-        return 0;
     }
 
     template <std::function<void()> Handlers::*member>
-    static int notify(const char*, const char*, lo_arg**, int, lo_message, void* data) {
-        Client& client = self(data);
+    static void notify(Client& client, lo_arg**) {
         const auto& handler = client.handlers_.*member;
         if (handler) {
             try {
@@ -158,10 +130,36 @@ struct Client::Callbacks {
                 // A notification has no reply to carry the failure; the application's problem.
             }
         }
-        return 0;
     }
 
-    static int ignore(const char*, const char*, lo_arg**, int, lo_message, void*) { return 0; }
+    /// Calls the handler of `path` if the message's types are exactly what it takes; anything
+    /// else (unknown paths, wrong types, the GUI messages without ":optional-gui:") is ignored.
+    static void dispatch(Client& client, std::string_view path, std::string_view types,
+                         lo_arg** argv) {
+        struct Route {
+            const char* path;
+            const char* types;
+            void (*handle)(Client&, lo_arg**);
+            bool needs_gui;
+        };
+        static constexpr Route routes[] = {
+            {path::reply, "ssss", &announce_reply, false},
+            {path::error, "sis", &error_reply, false},
+            {path::open, "sss", &open, false},
+            {path::save, "", &save, false},
+            {path::session_is_loaded, "", &notify<&Handlers::session_is_loaded>, false},
+            {path::show_optional_gui, "", &notify<&Handlers::show_gui>, true},
+            {path::hide_optional_gui, "", &notify<&Handlers::hide_gui>, true},
+        };
+        for (const Route& route : routes) {
+            if (path != route.path || types != route.types)
+                continue;
+            if (route.needs_gui && !has_capability(client.info_.capabilities, "optional-gui"))
+                return;
+            route.handle(client, argv);
+            return;
+        }
+    }
 };
 
 std::optional<std::string> Client::url_from_environment() {
@@ -172,37 +170,10 @@ std::optional<std::string> Client::url_from_environment() {
 }
 
 Client::Client(const std::string& url, AnnounceInfo info, Handlers handlers)
-    : info_(std::move(info)), handlers_(std::move(handlers)), url_(url) {
+    : info_(std::move(info)), handlers_(std::move(handlers)), url_(url),
+      receive_buffer_(max_datagram) {
     const ServerUrl parsed = parse_server_url(url);
-    resolve_or_throw(url, parsed);
-
-    const std::string port = std::to_string(parsed.port);
-    lo_address address = lo_address_new_with_proto(LO_UDP, parsed.host.c_str(), port.c_str());
-    if (address == nullptr)
-        throw UrlError("bad NSM_URL '" + url + "': liblo cannot use the address");
-    lo_server server = lo_server_new_with_proto(nullptr, LO_UDP, ignore_error);
-    if (server == nullptr) {
-        lo_address_free(address);
-        throw std::runtime_error("NSM: cannot open a UDP OSC server for NSM_URL '" + url + "'");
-    }
-    address_ = address;
-    server_ = server;
-
-    // Exact type specs first; liblo only calls a method whose types match. The catch-all last
-    // swallows everything else (unknown paths, wrong types) so nothing is left unhandled.
-    lo_server_add_method(server, path::reply, "ssss", &Callbacks::announce_reply, this);
-    lo_server_add_method(server, path::error, "sis", &Callbacks::error_reply, this);
-    lo_server_add_method(server, path::open, "sss", &Callbacks::open, this);
-    lo_server_add_method(server, path::save, "", &Callbacks::save, this);
-    lo_server_add_method(server, path::session_is_loaded, "",
-                         &Callbacks::notify<&Handlers::session_is_loaded>, this);
-    if (has_capability(info_.capabilities, "optional-gui")) {
-        lo_server_add_method(server, path::show_optional_gui, "",
-                             &Callbacks::notify<&Handlers::show_gui>, this);
-        lo_server_add_method(server, path::hide_optional_gui, "",
-                             &Callbacks::notify<&Handlers::hide_gui>, this);
-    }
-    lo_server_add_method(server, nullptr, nullptr, &Callbacks::ignore, this);
+    socket_ = std::make_unique<ManagerSocket>(url, parsed.host, parsed.port);
 
     const int pid = info_.pid != 0 ? info_.pid : static_cast<int>(::getpid());
     lo_message announce = lo_message_new();
@@ -212,39 +183,51 @@ Client::Client(const std::string& url, AnnounceInfo info, Handlers handlers)
     lo_message_add_int32(announce, api_version_major);
     lo_message_add_int32(announce, api_version_minor);
     lo_message_add_int32(announce, pid);
-    const int sent = lo_send_message_from(address, server, path::announce, announce);
+    std::size_t size = 0;
+    void* bytes = lo_message_serialise(announce, path::announce, nullptr, &size);
     lo_message_free(announce);
-    if (sent < 0) {
-        const char* reason = lo_address_errstr(address);
-        const std::string why = reason != nullptr ? reason : "unknown error";
-        lo_server_free(server);
-        lo_address_free(address);
+    const bool sent =
+        bytes != nullptr && socket_->send({static_cast<const std::byte*>(bytes), size});
+    const std::string why = bytes == nullptr ? "cannot encode it" : std::strerror(errno);
+    std::free(bytes);
+    if (!sent)
         throw std::runtime_error("NSM: cannot send the announce to NSM_URL '" + url + "': " + why);
-    }
 }
 
-Client::~Client() {
-    lo_server_free(static_cast<lo_server>(server_));
-    lo_address_free(static_cast<lo_address>(address_));
-}
+Client::~Client() = default;
 
 void Client::poll() {
-    auto* server = static_cast<lo_server>(server_);
-    const int fd = lo_server_get_socket_fd(server);
     for (int i = 0; i < max_messages_per_poll; ++i) {
-        // > 0: a message was handled; < 0: a malformed datagram was dropped; 0: nothing was
-        // handled, which an empty datagram also gives, so look at the socket before stopping.
-        if (lo_server_recv_noblock(server, 0) == 0 && !readable(fd))
+        const auto size = socket_->receive(receive_buffer_);
+        if (!size)
             break;
+        int status = 0;
+        lo_message message = lo_message_deserialise(receive_buffer_.data(), *size, &status);
+        if (message == nullptr)
+            continue; // not OSC, or a bundle: the manager sends neither
+        // A message that deserialised has a valid path at the start of the datagram.
+        const std::string_view path(reinterpret_cast<const char*>(receive_buffer_.data()));
+        const char* types = lo_message_get_types(message);
+        Callbacks::dispatch(*this, path, types != nullptr ? types : "",
+                            lo_message_get_argv(message));
+        lo_message_free(message);
     }
 }
 
 int Client::socket_fd() const {
-    return lo_server_get_socket_fd(static_cast<lo_server>(server_));
+    return socket_->fd();
 }
 
 int Client::port() const {
-    return lo_server_get_port(static_cast<lo_server>(server_));
+    return socket_->port();
+}
+
+std::string Client::local_address() const {
+    return socket_->local_address();
+}
+
+std::size_t Client::foreign_datagrams() const {
+    return socket_->foreign_datagrams();
 }
 
 void Client::set_dirty(bool dirty) {

@@ -7,14 +7,18 @@
 #pragma once
 
 #include "nsm/capabilities.hpp"
+#include "nsm/manager_socket.hpp"
 #include "nsm/protocol.hpp"
 #include "nsm/server_url.hpp"
 #include "nsm/session_file.hpp"
 
+#include <cstddef>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace duet::nsm {
 
@@ -78,15 +82,18 @@ struct ServerError {
 };
 
 /// A client of one NSM server. Not thread-safe: construct it, poll() it and call its other
-/// members from one thread (the GUI thread); the handlers run there, inside poll(). Malformed
-/// input (unknown paths, wrong argument types, bytes that are not OSC) is ignored.
+/// members from one thread (the GUI thread); the handlers run there, inside poll(). Only the
+/// session manager commands it: its socket is bound where the manager is (loopback for a local
+/// NSM_URL) and hears nobody but the manager's address (see ManagerSocket). Malformed input
+/// (unknown paths, wrong argument types, bytes that are not OSC) is ignored.
 class Client {
 public:
     /// The server URL from the environment variable NSM_URL, or nullopt if it is unset or empty.
     /// The URL is not checked here; the constructor does that.
     static std::optional<std::string> url_from_environment();
 
-    /// Opens a UDP OSC server on a free port (all interfaces) and sends from it
+    /// Opens a UDP socket on a free port, bound where the manager is and connected to it, and
+    /// sends from it
     /// /nsm/server/announce s:application_name s:capabilities s:executable_name
     /// i:api_version_major i:api_version_minor i:pid to `url`, so that the replies come back to
     /// it. Throws UrlError (a std::runtime_error naming the URL) if `url` is not an osc.udp URL
@@ -107,6 +114,10 @@ public:
     int socket_fd() const;
     /// The UDP port the client receives on.
     int port() const;
+    /// The local address the client receives on ("127.0.0.1" for a manager on this machine).
+    std::string local_address() const;
+    /// How many datagrams from anywhere but the manager were dropped unread.
+    std::size_t foreign_datagrams() const;
     /// The NSM server URL given to the constructor.
     const std::string& url() const { return url_; }
 
@@ -158,9 +169,9 @@ private:
 
     AnnounceInfo info_;
     Handlers handlers_;
-    void* server_ = nullptr;  // lo_server: receives, and sends so replies come back here
-    void* address_ = nullptr; // lo_address of the NSM server
     std::string url_;
+    std::unique_ptr<ManagerSocket> socket_;
+    std::vector<std::byte> receive_buffer_;
 
     bool announced_ = false;
     std::optional<ServerError> announce_error_;

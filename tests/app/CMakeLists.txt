@@ -8,13 +8,15 @@ target_compile_definitions(duet_test_app PRIVATE DUET_CLI="$<TARGET_FILE:duet-cl
 add_dependencies(duet_test_app duet-cli)
 if(DUET_BUILD_TRAINING)
     target_sources(duet_test_app PRIVATE train_command_test.cpp)
+    target_compile_definitions(duet_test_app PRIVATE DUET_TRAIN="$<TARGET_FILE:duet-train>")
+    add_dependencies(duet_test_app duet-train)
 endif()
 if(DUET_BUILD_GUI)
     # The analyze tests read the PNGs back (QImage) and know the plots' colours.
     target_link_libraries(duet_test_app PRIVATE duet_ui_plots)
     target_compile_definitions(duet_test_app PRIVATE DUET_HAVE_PLOTS)
 endif()
-gtest_discover_tests(duet_test_app DISCOVERY_TIMEOUT 30 PROPERTIES LABELS "app")
+gtest_discover_tests(duet_test_app DISCOVERY_TIMEOUT 30 PROPERTIES LABELS "app" PROCESSORS 2)
 
 # duet-ursim launched as a process, reached by the RTDE client over loopback.
 add_executable(duet_test_ursim ursim_test.cpp)

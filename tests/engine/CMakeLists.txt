@@ -17,5 +17,5 @@ add_dependencies(duet_test_engine_jack duet duet_lv2_accompanist duet_lv2_meter 
 # One label: gtest_discover_tests (CMake 3.25) flattens a list of labels into separate property
 # arguments.
 gtest_discover_tests(duet_test_engine_jack DISCOVERY_TIMEOUT 30
-                     PROPERTIES LABELS "integration" RUN_SERIAL TRUE TIMEOUT 300
+                     PROPERTIES LABELS "integration" TIMEOUT 300
                                 ENVIRONMENT "LV2_PATH=${DUET_LV2_BUILD_DIR}")

@@ -6,6 +6,7 @@
 #include "engine_fixture.hpp"
 #include "midi/midi_file.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -61,6 +62,49 @@ TEST_F(Headless, TheDemoPlaysTheMelodyToItsEndAndWritesTheTake) {
     EXPECT_GE(doc.at("analysis").at("bars_measured").get<int>(), 3);
     EXPECT_EQ(doc.at("events_lost"), 0);
     // Nothing is left on the server.
+    EXPECT_EQ(leftovers(), std::set<std::string>{});
+}
+
+// --loop: the melody again a bar after its end; once the seconds are up no playback begins, and
+// the one playing goes to its end and its last chord, so nothing is left sounding.
+TEST_F(Headless, TheLoopPlaysTheMelodyAgainAndEndsWithAWholePlayback) {
+    // Two bars of quarter notes at 120 BPM: 4 s a playback, 2 s between playbacks.
+    midi::Sequence written;
+    written.tempo_map = {{0.0, 120.0}};
+    written.tracks.push_back({"Melody", {}, 0});
+    const int pitches[] = {60, 62, 64, 65, 67, 65, 64, 62};
+    for (int i = 0; i < 8; ++i)
+        written.tracks[0].notes.push_back(
+            {static_cast<std::uint8_t>(pitches[i]), 90, 0.5 * i, 0.5 * i + 0.45, 0});
+    const auto tune = dir / "two_bars.mid";
+    midi::write_file(tune, written, 120.0);
+    const auto& notes = written.tracks.front().notes;
+    // Up in the second playback (begun at about 6.5 s, over at about 10.5 s).
+    const double seconds = 8.0;
+    const auto take = dir / "loop";
+    const DuetRun run =
+        run_duet("--headless --demo --loop --melody " + quoted(tune) + " --seconds " +
+                 std::to_string(seconds) + " --take " + quoted(take) + " " + on_server());
+    ASSERT_EQ(run.status, 0) << run.output;
+    EXPECT_NE(run.output.find("player: 2 playbacks of 2 bars, 4 bars played, 0 late events, "
+                              "0 dropped"),
+              std::string::npos)
+        << run.output;
+    EXPECT_NE(run.output.find(" chord notes, 0 still sounding at the end"), std::string::npos)
+        << run.output;
+
+    const midi::Sequence recorded = midi::read_file(take / "take.mid");
+    ASSERT_EQ(recorded.tracks.size(), 2u);
+    ASSERT_EQ(recorded.tracks[0].notes.size(), 2 * notes.size());
+    // The second playback is the first one again, a bar (2 s) after the first one's last note-off
+    // (3.95 s), within the run's polling (50 ms) and a period.
+    for (std::size_t i = 0; i < notes.size(); ++i)
+        ASSERT_EQ(recorded.tracks[0].notes[notes.size() + i].pitch,
+                  recorded.tracks[0].notes[i].pitch);
+    const double gap = recorded.tracks[0].notes[notes.size()].on - recorded.tracks[0].notes[0].on;
+    EXPECT_GT(gap, 3.95 + 2.0 - 0.01);
+    EXPECT_LT(gap, 3.95 + 2.0 + 0.25);
+    EXPECT_FALSE(recorded.tracks[1].notes.empty());
     EXPECT_EQ(leftovers(), std::set<std::string>{});
 }
 

@@ -1,7 +1,8 @@
 # The NSM client (app/nsm) against a fake NSM server in the test, over real OSC on UDP loopback.
 pkg_check_modules(LIBLO REQUIRED IMPORTED_TARGET liblo)
 
-add_executable(duet_test_nsm nsm_client_test.cpp malformed_input_test.cpp server_url_test.cpp
+add_executable(duet_test_nsm nsm_client_test.cpp malformed_input_test.cpp foreign_sender_test.cpp
+               server_url_test.cpp
                fake_nsm_server.cpp)
 # eventually.hpp is header-only; the include path avoids linking the whole test support library.
 target_include_directories(duet_test_nsm PRIVATE "${PROJECT_SOURCE_DIR}/tests")

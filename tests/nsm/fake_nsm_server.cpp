@@ -123,19 +123,36 @@ void FakeNsmServer::send_empty(int client_port, const char* path) {
     send(client_port, path, lo_message_new());
 }
 
-void send_datagram(int port, const std::string& bytes) {
-    const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
-    if (fd < 0)
-        throw std::runtime_error("cannot open a UDP socket");
+namespace {
+
+void send_from(int fd, int port, const std::string& bytes) {
     sockaddr_in target{};
     target.sin_family = AF_INET;
     target.sin_port = htons(static_cast<std::uint16_t>(port));
     target.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
     const auto sent = ::sendto(fd, bytes.data(), bytes.size(), 0,
                                reinterpret_cast<const sockaddr*>(&target), sizeof target);
-    ::close(fd);
     if (sent != static_cast<ssize_t>(bytes.size()))
         throw std::runtime_error("cannot send a UDP datagram");
+}
+
+} // namespace
+
+void FakeNsmServer::send_raw(int client_port, const std::string& bytes) {
+    send_from(lo_server_get_socket_fd(server_), client_port, bytes);
+}
+
+void send_datagram(int port, const std::string& bytes) {
+    const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
+    if (fd < 0)
+        throw std::runtime_error("cannot open a UDP socket");
+    try {
+        send_from(fd, port, bytes);
+    } catch (...) {
+        ::close(fd);
+        throw;
+    }
+    ::close(fd);
 }
 
 } // namespace duet::nsm::test

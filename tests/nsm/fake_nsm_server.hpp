@@ -52,6 +52,8 @@ public:
               const std::string& client_id);
     /// A message with no arguments (save, session_is_loaded, show/hide_optional_gui).
     void send_empty(int client_port, const char* path);
+    /// Sends raw bytes as one UDP datagram to 127.0.0.1:client_port from the server's socket.
+    void send_raw(int client_port, const std::string& bytes);
 
 private:
     static int record(const char* path, const char* types, lo_arg** argv, int argc,
@@ -61,7 +63,8 @@ private:
     std::vector<Received> received_;
 };
 
-/// Sends raw bytes as one UDP datagram to 127.0.0.1:port from a fresh socket.
+/// Sends raw bytes as one UDP datagram to 127.0.0.1:port from a fresh socket: a stranger, not the
+/// session manager.
 void send_datagram(int port, const std::string& bytes);
 
 } // namespace duet::nsm::test

@@ -1,6 +1,7 @@
 // Malformed input to the NSM client: messages with wrong argument types, unknown paths and bytes
 // that are not OSC at all. Each is ignored (no handler runs, nothing is replied) and the client
-// goes on answering well-formed requests.
+// goes on answering well-formed requests. All of it comes from the manager's own socket, so it
+// reaches the parser (a stranger's datagrams do not: foreign_sender_test.cpp).
 #include "client_fixture.hpp"
 
 #include <cstdint>
@@ -100,28 +101,28 @@ TEST_F(NsmMalformedInputTest, UnknownPathsAreIgnored) {
 
 TEST_F(NsmMalformedInputTest, BytesThatAreNotOscAreIgnored) {
     const int port = client->port();
-    send_datagram(port, "");
-    send_datagram(port, "hello, not OSC");
-    send_datagram(port, std::string(1, '\0'));
+    fake.send_raw(port, "");
+    fake.send_raw(port, "hello, not OSC");
+    fake.send_raw(port, std::string(1, '\0'));
     // A path without its NUL padding.
-    send_datagram(port, "/nsm/client/open");
+    fake.send_raw(port, "/nsm/client/open");
     // A path and no type tag string.
-    send_datagram(port, osc_string("/nsm/client/save"));
+    fake.send_raw(port, osc_string("/nsm/client/save"));
     // A type tag string without its leading ','.
-    send_datagram(port, osc_string("/nsm/client/save") + osc_string("sss"));
+    fake.send_raw(port, osc_string("/nsm/client/save") + osc_string("sss"));
     // Type tags promising three strings and data for none.
-    send_datagram(port, osc_string("/nsm/client/open") + osc_string(",sss"));
+    fake.send_raw(port, osc_string("/nsm/client/open") + osc_string(",sss"));
     // Three strings, the last one unterminated.
-    send_datagram(port, osc_string("/nsm/client/open") + osc_string(",sss") + osc_string("/s/x") +
+    fake.send_raw(port, osc_string("/nsm/client/open") + osc_string(",sss") + osc_string("/s/x") +
                             osc_string("D") + "abc");
     // Type tags promising an int, given two bytes.
-    send_datagram(port, osc_string("/nsm/client/open") + osc_string(",i") + std::string(2, '\1'));
+    fake.send_raw(port, osc_string("/nsm/client/open") + osc_string(",i") + std::string(2, '\1'));
     // A bundle whose element claims more bytes than there are.
     std::string bundle = osc_string("#bundle") + std::string(8, '\0');
     bundle += std::string("\x00\x01\x00\x00", 4) + osc_string("/nsm/client/save");
-    send_datagram(port, bundle);
+    fake.send_raw(port, bundle);
     // A bundle with a negative element size.
-    send_datagram(port, osc_string("#bundle") + std::string(8, '\0') + "\xff\xff\xff\xf0");
+    fake.send_raw(port, osc_string("#bundle") + std::string(8, '\0') + "\xff\xff\xff\xf0");
     // Random bytes, with and without a leading '/'.
     std::mt19937 random(1234);
     for (int i = 0; i < 50; ++i) {
@@ -130,7 +131,7 @@ TEST_F(NsmMalformedInputTest, BytesThatAreNotOscAreIgnored) {
             c = static_cast<char>(random() & 0xff);
         if (i % 2 == 0)
             bytes[0] = '/';
-        send_datagram(port, bytes);
+        fake.send_raw(port, bytes);
     }
     expect_still_working();
 }

@@ -58,6 +58,29 @@ has_package() { printf ', %s,' "$1" | grep -Eq ", $2( \\([^)]*\\))?,"; }
 has_package "$depends" jackd2 || fail "Depends does not name jackd2"
 has_package "$depends" libc6 || fail "Depends has no libc6: dpkg-shlibdeps did not run"
 has_package "$(field Recommends)" fluid-soundfont-gm || fail "Recommends does not name fluid-soundfont-gm"
+# The application and its plugins do not need LibTorch (about 500 MB): training is duet-train's.
+if printf '%s' "$depends" | grep -Eq '(^|, )libtorch'; then
+    fail "duet depends on LibTorch: $depends"
+fi
+
+# With training built, duet-train is its own package, and the only one that needs LibTorch.
+if [ -x "$build/bin/duet-train" ]; then
+    step "the duet-train package"
+    train_deb="$work/out/duet-train_${version}_${arch}.deb"
+    [ -f "$train_deb" ] || fail "no $(basename "$train_deb") in $work/out: $(ls "$work/out")"
+    [ "$(dpkg-deb -f "$train_deb" Package)" = duet-train ] ||
+        fail "Package is '$(dpkg-deb -f "$train_deb" Package)'"
+    train_depends=$(dpkg-deb -f "$train_deb" Depends)
+    printf 'duet-train Depends: %s\n' "$train_depends"
+    printf '%s' "$train_depends" | grep -Eq '(^|, )libtorch' ||
+        fail "duet-train does not depend on LibTorch: $train_depends"
+    # Its files (not folders): the program and its copyright notice.
+    dpkg-deb -c "$train_deb" | awk '$1 !~ /^d/ {print $NF}' | sed 's|^\./|/|' | sort \
+        >"$work/train-files.txt"
+    expected=$(printf '%s\n' /usr/bin/duet-train /usr/share/doc/duet-train/copyright)
+    [ "$(cat "$work/train-files.txt")" = "$expected" ] ||
+        fail "duet-train holds $(tr '\n' ' ' <"$work/train-files.txt"), not $(echo $expected)"
+fi
 
 step "contents"
 dpkg-deb -c "$deb" | awk '{print $NF}' | sed 's|^\./|/|' >"$work/contents.txt"
@@ -71,6 +94,7 @@ for path in \
     /usr/share/icons/hicolor/scalable/apps/duet.svg /usr/share/doc/duet/copyright; do
     grep -qxF "$path" "$work/contents.txt" || fail "the package has no $path"
 done
+! grep -qxF /usr/bin/duet-train "$work/contents.txt" || fail "the duet package holds duet-train"
 outside=$(grep -v -e '^/$' -e '^/usr/' -e '^/usr$' "$work/contents.txt" || true)
 [ -z "$outside" ] || fail "files outside /usr: $outside"
 

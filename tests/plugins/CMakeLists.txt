@@ -65,8 +65,7 @@ target_link_libraries(duet_test_plugins_robot PRIVATE duet_test_lv2_host duet_co
                       duet_allocation_counter duet_warnings GTest::gtest_main GTest::gmock)
 add_dependencies(duet_test_plugins_robot duet_lv2_robot)
 gtest_discover_tests(duet_test_plugins_robot DISCOVERY_TIMEOUT 30
-                     PROPERTIES LABELS "plugins" ENVIRONMENT "LV2_PATH=${DUET_LV2_BUILD_DIR}"
-                                RUN_SERIAL TRUE)
+                     PROPERTIES LABELS "plugins" ENVIRONMENT "LV2_PATH=${DUET_LV2_BUILD_DIR}")
 
 # The meter under jalv against a private jackd. With sanitizers the plugin needs their runtime,
 # which the uninstrumented jalv lacks: the test preloads gcc's libasan into it.
@@ -96,8 +95,7 @@ if(jalv_can_load_the_plugin)
     # One ctest test for the executable: gtest_discover_tests (CMake 3.25) flattens a list of
     # labels into separate property arguments.
     add_test(NAME meter_under_jalv COMMAND duet_test_plugins_jalv)
-    set_tests_properties(meter_under_jalv PROPERTIES LABELS "integration;plugins;jack" TIMEOUT 120
-                         RUN_SERIAL TRUE)
+    set_tests_properties(meter_under_jalv PROPERTIES LABELS "integration;plugins;jack" TIMEOUT 120)
 
     # The accompanist under jalv, played and recorded through JACK.
     add_executable(duet_test_plugins_accompanist_jalv accompanist_jalv_test.cpp jalv_process.cpp)
@@ -108,10 +106,18 @@ if(jalv_can_load_the_plugin)
     target_link_libraries(duet_test_plugins_accompanist_jalv PRIVATE duet_jack duet_test_support
                           util duet_warnings GTest::gtest_main)
     add_dependencies(duet_test_plugins_accompanist_jalv duet_lv2_accompanist)
-    add_test(NAME accompanist_under_jalv COMMAND duet_test_plugins_accompanist_jalv)
-    set_tests_properties(accompanist_under_jalv PROPERTIES
-                         LABELS "integration;plugins;jack" TIMEOUT 420
-                         RUN_SERIAL TRUE)
+    # A ctest test per case: the four melodies play in real time, each on its own server, side
+    # by side with the other tests.
+    add_test(NAME accompanist_under_jalv
+             COMMAND duet_test_plugins_accompanist_jalv "--gtest_filter=AccompanistUnderJalv.*")
+    set(jalv_cases accompanist_under_jalv)
+    foreach(index RANGE 3)
+        add_test(NAME accompanist_under_jalv_melody_${index}
+                 COMMAND duet_test_plugins_accompanist_jalv
+                         "--gtest_filter=BundledMelodies/HumanMelodyUnderJalv.*/${index}")
+        list(APPEND jalv_cases accompanist_under_jalv_melody_${index})
+    endforeach()
+    set_tests_properties(${jalv_cases} PROPERTIES LABELS "integration;plugins;jack" TIMEOUT 300)
     # A rehearsal under two jalvs: the accompanist's cues drive the robot on the emulator.
     add_executable(duet_test_plugins_robot_jalv robot_jalv_test.cpp jalv_process.cpp)
     target_include_directories(duet_test_plugins_robot_jalv PRIVATE
@@ -123,6 +129,5 @@ if(jalv_can_load_the_plugin)
                           duet_warnings GTest::gtest_main)
     add_dependencies(duet_test_plugins_robot_jalv duet_lv2_accompanist duet_lv2_robot)
     add_test(NAME robot_under_jalv COMMAND duet_test_plugins_robot_jalv)
-    set_tests_properties(robot_under_jalv PROPERTIES LABELS "integration;plugins;jack" TIMEOUT 240
-                         RUN_SERIAL TRUE)
+    set_tests_properties(robot_under_jalv PROPERTIES LABELS "integration;plugins;jack" TIMEOUT 240)
 endif()

@@ -1,0 +1,114 @@
+#!/usr/bin/env bash
+# A soak: a headless rehearsal for MINUTES on a private JACK server (dummy backend): the demo
+# session, its player looping the melody, the arm simulated, the meter on, the take recorded. While
+# it plays, duet's resident memory is sampled; afterwards the server's log, duet's report and the
+# take give the figures, written to OUT_DIR/soak.md:
+#   - xruns that the server blames on one of Duet's clients (and those of the driver itself,
+#     which are the machine's: the dummy backend's timer woke late);
+#   - resident memory after the first minute and at most after it (flat: within 5 %);
+#   - notes still sounding once the player has stopped and the last chord is over (stuck notes);
+#   - the bars the meter measured against the bars the human played.
+# Exits 1 when a goal is missed, 2 on a usage error.
+#
+# usage: soak.sh DUET_EXECUTABLE MINUTES OUT_DIR
+set -euo pipefail
+
+[ $# -eq 3 ] || { echo "usage: $0 DUET_EXECUTABLE MINUTES OUT_DIR" >&2; exit 2; }
+duet=$1
+minutes=$2
+out=$3
+[[ "$minutes" =~ ^[0-9]+([.][0-9]+)?$ ]] || { echo "soak: MINUTES must be a number" >&2; exit 2; }
+seconds=$(awk -v m="$minutes" 'BEGIN { printf "%d", m * 60 }')
+[ "$seconds" -ge 30 ] || { echo "soak: at least half a minute" >&2; exit 2; }
+
+say() { printf '==> %s\n' "$*" >&2; }
+mkdir -p "$out"
+rm -f "$out"/{jackd.log,duet.log,rss.tsv,soak.md}
+
+name="duet-soak-$$"
+jack_pid=""
+duet_pid=""
+cleanup() {
+    [ -n "$duet_pid" ] && kill "$duet_pid" 2>/dev/null || true
+    if [ -n "$jack_pid" ]; then
+        kill "$jack_pid" 2>/dev/null || true
+        wait "$jack_pid" 2>/dev/null || true
+    fi
+}
+trap cleanup EXIT
+
+say "private JACK server $name (dummy, 48 kHz, 256 frames)"
+JACK_NO_AUDIO_RESERVATION=1 DBUS_SESSION_BUS_ADDRESS=disabled: \
+    jackd -n "$name" -d dummy -r 48000 -p 256 >"$out/jackd.log" 2>&1 &
+jack_pid=$!
+jack_wait -w -s "$name" -t 20 >/dev/null ||
+    { cat "$out/jackd.log" >&2; echo "soak: jackd did not come up" >&2; exit 1; }
+
+say "duet plays the demo session in a loop for $seconds s"
+"$duet" --headless --demo --loop --seconds "$seconds" --server "$name" --no-start-server \
+    --take "$out/take" >"$out/duet.log" 2>&1 &
+duet_pid=$!
+began=$(date +%s)
+printf 'seconds\trss_kib\n' >"$out/rss.tsv"
+# Samples while the melody plays; writing the take afterwards is not the rehearsal.
+while kill -0 "$duet_pid" 2>/dev/null; do
+    now=$(($(date +%s) - began))
+    [ "$now" -ge "$seconds" ] && break
+    rss=$(awk '/^VmRSS:/ { print $2 }' "/proc/$duet_pid/status" 2>/dev/null || true)
+    [ -n "$rss" ] && printf '%s\t%s\n' "$now" "$rss" >>"$out/rss.tsv"
+    sleep 5
+done
+status=0
+wait "$duet_pid" || status=$?
+duet_pid=""
+cat "$out/duet.log" >&2
+[ "$status" -eq 0 ] || { echo "soak: duet exited with status $status" >&2; exit 1; }
+
+# The figures.
+client_xruns=$(grep -cE 'JackEngine::XRun: client (= )?Duet' "$out/jackd.log" || true)
+other_client_xruns=$(grep -E 'JackEngine::XRun: client' "$out/jackd.log" | grep -vcE 'client (= )?Duet' || true)
+driver_xruns=$(grep -c 'JackTimedDriver::Process XRun' "$out/jackd.log" || true)
+# The first sample after a minute (or after a tenth of a shorter run) is the reference.
+warm=$((seconds / 10 < 60 ? seconds / 10 : 60))
+read -r rss_ref rss_max rss_last < <(awk -v warm="$warm" 'NR > 1 && $1 >= warm {
+        if (ref == "") ref = $2; if ($2 > max) max = $2; last = $2 }
+    END { print ref, max, last }' "$out/rss.tsv")
+growth=$(awk -v r="$rss_ref" -v m="$rss_max" 'BEGIN { printf "%.2f", 100 * (m - r) / r }')
+field() { sed -nE "s/^$1 = ([0-9.eE+-]+)$/\\1/p" "$out/duet.log" | tail -1; }
+bars_measured=$(field 'meter: bars_measured')
+sounding=$(sed -nE 's/^take: .*, ([0-9]+) still sounding at the end$/\1/p' "$out/duet.log")
+playbacks=$(sed -nE 's/^player: ([0-9]+) playbacks.*/\1/p' "$out/duet.log")
+bars_played=$(sed -nE 's/^player: .* ([0-9]+) bars played.*/\1/p' "$out/duet.log")
+
+problems=()
+[ "$client_xruns" -eq 0 ] || problems+=("$client_xruns xruns caused by Duet's clients")
+awk -v g="$growth" 'BEGIN { exit !(g <= 5.0) }' || problems+=("resident memory grew $growth %")
+[ "${sounding:-1}" -eq 0 ] || problems+=("${sounding:-?} notes still sounding at the end")
+[ -n "$bars_measured" ] && [ -n "$bars_played" ] &&
+    awk -v m="$bars_measured" -v p="$bars_played" 'BEGIN { exit !(m >= p) }' ||
+    problems+=("the meter measured ${bars_measured:-?} of ${bars_played:-?} bars")
+
+{
+    echo "# Soak: $minutes minutes"
+    echo
+    echo "\`./run soak $minutes\` on $(nproc) cores, $(date -u +%Y-%m-%d): the demo session (player"
+    echo "looping, arm simulated, meter on) on a private jackd (dummy, 48 kHz, 256 frames)."
+    echo
+    echo "| figure | value | goal |"
+    echo "| --- | ---: | --- |"
+    echo "| xruns the server blames on Duet's clients | $client_xruns | 0 |"
+    echo "| xruns blamed on other clients | $other_client_xruns | |"
+    echo "| driver xruns (the machine: the dummy timer woke late) | $driver_xruns | |"
+    echo "| resident memory after $warm s | $((rss_ref / 1024)) MiB | |"
+    echo "| resident memory, most after that | $((rss_max / 1024)) MiB (+$growth %) | ≤ +5 % |"
+    echo "| resident memory at the end | $((rss_last / 1024)) MiB | |"
+    echo "| playbacks of the melody | ${playbacks:-?} | |"
+    echo "| bars played / measured by the meter | ${bars_played:-?} / ${bars_measured:-?} | all |"
+    echo "| notes still sounding at the end | ${sounding:-?} | 0 |"
+} >"$out/soak.md"
+cat "$out/soak.md"
+if [ ${#problems[@]} -gt 0 ]; then
+    printf 'soak: %s\n' "${problems[@]}" >&2
+    exit 1
+fi
+say "soak passed; figures in $out/soak.md"
