@@ -26,6 +26,17 @@ else()
 endif()
 set(DUET_POP909_DIR "" CACHE PATH "POP909 data set (folder holding POP909/); tests that need it skip when empty")
 
+# Unity builds (CMake's UNITY_BUILD, eight sources to a translation unit) for the largest libraries,
+# whose sources are written to share one (no file-local name is used twice): duet_core compiles in
+# about half the time. duet_unity_build(target) opts a library in; -DDUET_UNITY_BUILD=OFF builds
+# file by file (the fuzz tree does, which also checks that every file includes what it uses).
+option(DUET_UNITY_BUILD "Build the largest libraries as unity builds" ON)
+function(duet_unity_build target)
+    if(DUET_UNITY_BUILD)
+        set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+    endif()
+endfunction()
+
 # Warnings for the project's own code (not for third-party headers).
 add_library(duet_warnings INTERFACE)
 target_compile_options(duet_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror)

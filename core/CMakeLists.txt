@@ -10,6 +10,7 @@ foreach(module IN LISTS DUET_CORE_MODULES)
 endforeach()
 
 add_library(duet_core STATIC ${duet_core_sources})
+duet_unity_build(duet_core)
 target_include_directories(duet_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(duet_core PRIVATE duet_warnings)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

@@ -10,6 +10,16 @@ endif()
 # Shared test support (the private JACK server fixture and helpers).
 add_subdirectory(support)
 
+# One precompiled header for the core modules' test executables (GoogleTest, GoogleMock, Eigen and
+# the standard headers they all include), compiled once and reused by each. A reused header needs
+# the same flags and definitions: the core modules' tests all link duet_core and nothing that adds
+# its own (Qt's -fPIC, LibTorch's ABI definition).
+# The header's own target is an executable (compiled as position-independent executable code, as the
+# tests are: a header precompiled for a library would not match them).
+add_executable(duet_test_pch pch/precompiled.cpp)
+target_link_libraries(duet_test_pch PRIVATE duet_core GTest::gtest GTest::gmock duet_warnings)
+target_precompile_headers(duet_test_pch PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/pch/precompiled.hpp")
+
 # Modules with code for real-time threads: their tests count allocations.
 set(DUET_REAL_TIME_MODULES model metrics accompany robot rtde)
 
@@ -19,6 +29,11 @@ set(DUET_REAL_TIME_MODULES model metrics accompany robot rtde)
 # planner's and the safety's property tests, training) takes two of those jobs (PROCESSORS 2), so
 # such tests never run more than one per core. The arm's tests run alone (RUN_SERIAL).
 set(DUET_CPU_BOUND_MODULES data model judge robot)
+# JACK 2 names a client's socket after the client and the user, not the server: two clients of one
+# name opening at the same moment on two private servers trip over each other. Tests that open
+# Duet's plugins under their default client names ("Duet Accompanist", ...) hold this lock, so
+# never two at once; the others name every client uniquely (JackServer::client_name, a suffix).
+set(DUET_DEFAULT_CLIENT_NAMES duet-default-client-names)
 
 # One test executable per core module, from the files in tests/core/<module>/.
 foreach(module IN LISTS DUET_CORE_MODULES)
@@ -36,6 +51,7 @@ foreach(module IN LISTS DUET_CORE_MODULES)
         if(module IN_LIST DUET_CPU_BOUND_MODULES)
             set(processors 2)
         endif()
+        target_precompile_headers(duet_test_${module} REUSE_FROM duet_test_pch)
         gtest_discover_tests(duet_test_${module} DISCOVERY_TIMEOUT 30
                              PROPERTIES LABELS ${module} RUN_SERIAL ${serial}
                                         PROCESSORS ${processors})
@@ -68,3 +84,4 @@ add_subdirectory(engine)
 add_subdirectory(nsm)
 add_subdirectory(paths)
 add_subdirectory(packaging)
+

@@ -13,6 +13,7 @@ add_library(duet_ui_plots STATIC
     plots/robot_plots.cpp
     plots/sae_plot.cpp
     plots/time_gap_plot.cpp)
+duet_unity_build(duet_ui_plots)
 target_include_directories(duet_ui_plots PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(duet_ui_plots PUBLIC duet_core Qt6::Gui Qt6::Widgets Qt6::Charts
                       PRIVATE duet_warnings)

@@ -10,6 +10,7 @@ target_link_libraries(duet_session PRIVATE nlohmann_json::nlohmann_json duet_war
 
 add_library(duet_engine STATIC server.cpp synth_client.cpp rehearsal.cpp take.cpp demo.cpp
             supervisor.cpp transport.cpp)
+duet_unity_build(duet_engine)
 target_include_directories(duet_engine PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/.."
                            PRIVATE "${PROJECT_SOURCE_DIR}/plugins")
 target_link_libraries(duet_engine PUBLIC duet_session duet_host duet_synth duet_jack duet_core

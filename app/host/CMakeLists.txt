@@ -7,6 +7,7 @@ find_package(Threads REQUIRED)
 
 file(GLOB host_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
 add_library(duet_host STATIC ${host_sources})
+duet_unity_build(duet_host)
 target_include_directories(duet_host PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/..")
 target_link_libraries(duet_host PUBLIC duet_jack PkgConfig::LILV PkgConfig::LV2 Threads::Threads
                       PRIVATE duet_warnings)

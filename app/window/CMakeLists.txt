@@ -7,6 +7,7 @@ target_link_libraries(duet_window_surfaces PUBLIC duet_ui_widgets duet_host PRIV
 
 add_library(duet_window STATIC main_window.cpp nsm_link.cpp player_dialog.cpp
             recent_sessions.cpp)
+duet_unity_build(duet_window)
 set_target_properties(duet_window PROPERTIES AUTOMOC ON)
 target_include_directories(duet_window PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/..")
 target_include_directories(duet_window PRIVATE "${PROJECT_SOURCE_DIR}/plugins")

@@ -375,7 +375,9 @@ void ArmDriver::run_networked(ArmMode mode, double rate) {
         state = auto_reconnect_.load() ? LinkState::Reconnecting : LinkState::Disconnected;
         set_state(state, why);
     };
-    const auto restart = [&](const std::string& why) {
+    // Starts the control program and publishes Running; a new connection is counted before, so
+    // that whoever sees Running also sees it counted.
+    const auto restart = [&](const std::string& why, bool new_connection) {
         link.start_program();
         time_base = now() - link.sample().timestamp;
         planned_until = link.sample().timestamp;
@@ -385,6 +387,8 @@ void ArmDriver::run_networked(ArmMode mode, double rate) {
         required_lead_.store(controller->required_lead());
         period_.store(link.period());
         fault_.store(0);
+        if (new_connection)
+            connections_.fetch_add(1);
         state = LinkState::Running;
         set_state(state, why);
     };
@@ -422,9 +426,10 @@ void ArmDriver::run_networked(ArmMode mode, double rate) {
             try {
                 link.open();
                 restart("running on " + endpoint(link_settings.address) + " at " +
-                        std::to_string(static_cast<int>(std::lround(1.0 / link.period()))) + " Hz");
+                            std::to_string(static_cast<int>(std::lround(1.0 / link.period()))) +
+                            " Hz",
+                        true);
                 backoff.reset();
-                connections_.fetch_add(1);
                 last_state = now();
                 publish_joints(link.sample().q);
             } catch (const std::exception& e) {
@@ -490,7 +495,7 @@ void ArmDriver::run_networked(ArmMode mode, double rate) {
                 reset || state == LinkState::EmergencyStop || state == LinkState::ProtectiveStop;
             if (resume) {
                 try {
-                    restart("running again");
+                    restart("running again", false);
                 } catch (const std::exception& e) {
                     link.close(false);
                     lose(std::string("cannot restart the control program: ") + e.what());

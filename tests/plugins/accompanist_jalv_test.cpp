@@ -31,6 +31,8 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 namespace duet::test {
 namespace {
 
@@ -40,12 +42,14 @@ namespace take = accompanist_take;
 using namespace std::chrono_literals;
 using take::Event;
 
-constexpr const char* client = "Duet Accompanist";
+// Unique to this test process: tests run side by side on their own servers, and JACK 2 names a
+// client's socket after the client, not the server (tests/CMakeLists.txt).
+const std::string client = "Duet Accompanist " + std::to_string(::getpid());
 // The cue lead: 0.1 s = 4800 frames, anticipated (the chords sound on the bar lines).
 constexpr std::int64_t lead = 4800;
 
 std::string port(const char* symbol) {
-    return std::string(client) + ":" + symbol;
+    return client + ":" + symbol;
 }
 
 // The melody for the player: frame offsets from its first note-on.

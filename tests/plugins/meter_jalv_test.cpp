@@ -16,8 +16,14 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 namespace duet::test {
 namespace {
+
+// Unique to this test process: tests run side by side on their own servers, and JACK 2 names a
+// client's socket after the client, not the server (tests/CMakeLists.txt).
+const std::string meter_client = "Duet Meter " + std::to_string(::getpid());
 
 namespace symbols = plugins::meter::symbols;
 using namespace std::chrono_literals;
@@ -60,7 +66,7 @@ const std::vector<std::string> outputs = {
 JalvProcess::Options meter_options(const std::string& server) {
     JalvProcess::Options options;
     options.plugin_uri = plugins::meter::uris::plugin;
-    options.client_name = "Duet Meter";
+    options.client_name = meter_client;
     options.server = server;
     options.lv2_path = binary_dir() / "lv2";
     options.controls = {"tempo=180"};
@@ -92,11 +98,11 @@ protected:
 // past its window (line + 0.25 s). With jalv's default grid (90 BPM, 8/3 s bars) only 2 bars
 // would be measured, so 4 also shows that -c tempo=180 reached the plugin before activation.
 TEST_F(MeterUnderJalv, MeasuresTwoPlayersFedThroughJack) {
-    human.client().connect(human.port_name(), "Duet Meter:human_in");
-    partner.client().connect(partner.port_name(), "Duet Meter:partner_in");
+    human.client().connect(human.port_name(), meter_client + ":human_in");
+    partner.client().connect(partner.port_name(), meter_client + ":partner_in");
     ASSERT_TRUE(eventually([&] {
-        return human.client().connected(human.port_name(), "Duet Meter:human_in") &&
-               partner.client().connected(partner.port_name(), "Duet Meter:partner_in");
+        return human.client().connected(human.port_name(), meter_client + ":human_in") &&
+               partner.client().connected(partner.port_name(), meter_client + ":partner_in");
     }));
 
     // JACK keeps time sample-accurately only in periods without xruns; a take that overlapped

@@ -23,6 +23,8 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 namespace duet::test {
 namespace {
 
@@ -31,13 +33,15 @@ namespace robot_plugin = plugins::robot;
 using namespace std::chrono_literals;
 
 constexpr double rate = 48000.0;
-constexpr const char* accompanist_client = "Duet Accompanist";
-constexpr const char* robot_client = "Duet Robot";
+// Unique to this test process: tests run side by side on their own servers, and JACK 2 names a
+// client's socket after the client, not the server (tests/CMakeLists.txt).
+const std::string accompanist_client = "Duet Accompanist " + std::to_string(::getpid());
+const std::string robot_client = "Duet Robot " + std::to_string(::getpid());
 // The cue lead, above the 0.98 s the arm needs at 125 Hz (and the accompanist's maximum).
 constexpr const char* lead = "1.0";
 
-std::string port(const char* client, const char* symbol) {
-    return std::string(client) + ":" + symbol;
+std::string port(const std::string& client, const char* symbol) {
+    return client + ":" + symbol;
 }
 
 std::vector<jack::MidiEvent> melody(double& bpm) {
@@ -57,7 +61,7 @@ std::vector<jack::MidiEvent> melody(double& bpm) {
     return events;
 }
 
-JalvProcess::Options jalv(const std::string& server, const char* uri, const char* client,
+JalvProcess::Options jalv(const std::string& server, const char* uri, const std::string& client,
                           std::vector<std::string> controls) {
     JalvProcess::Options options;
     options.plugin_uri = uri;

@@ -19,6 +19,7 @@
 #include <functional>
 #include <memory>
 #include <set>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -81,6 +82,16 @@ public:
     }
 
     float out(const char* symbol) { return host.control(symbol); }
+    /// The plugin's status and counters, to say why a cue was not struck.
+    std::string counters() {
+        std::ostringstream text;
+        text << "status " << out(symbols::status) << ", connections " << out(symbols::connections)
+             << ", lead " << out(symbols::lead) << " s, cues " << out(symbols::cues) << ", dropped "
+             << out(symbols::cues_dropped) << ", late " << out(symbols::late_cues);
+        for (const std::string& m : host.log_messages())
+            text << "\n  log: " << m;
+        return text.str();
+    }
     bool status_is(float status) {
         return run_until([&] { return out(symbols::status) == status; });
     }
@@ -242,9 +253,13 @@ TEST(RobotPlugin, TheEmulatorModeStrikesThroughRtdeAtTheControllersRate) {
     ASSERT_TRUE(rt.run_until([&] {
         return rt.out(symbols::status) == statuses::running && rt.out(symbols::connections) == 1;
     }));
-    rt.host.control(symbols::cue_lead) = rt.out(symbols::lead) + 0.2f;
+    // What is tested is striking through RTDE, not the timing (other tests hold strokes to their
+    // time): a second of margin over the lead, so that a loaded machine stalling the control
+    // thread or the emulator for a moment does not make the cue one that cannot be played.
+    rt.host.control(symbols::cue_lead) = rt.out(symbols::lead) + 1.0f;
     rt.cue({62, 65, 69}); // D F A
-    ASSERT_TRUE(rt.run_until([&] { return rt.pitch_classes_struck().size() == 3; }));
+    ASSERT_TRUE(rt.run_until([&] { return rt.pitch_classes_struck().size() == 3; }))
+        << rt.counters();
     EXPECT_EQ(rt.pitch_classes_struck(), (std::set<int>{2, 5, 9}));
     bool said = false;
     for (const std::string& m : rt.host.log_messages())
@@ -280,7 +295,11 @@ TEST(RobotPlugin, ARobotAtAPatchedAddressIsReconnectedAfterItDiesAndSavedInState
     controller = world.controller(rtde_port, script_port);
     ASSERT_TRUE(rt.run_until([&] { return rt.out(symbols::connections) == 2; }));
     ASSERT_TRUE(rt.status_is(statuses::running));
-    rt.host.control(symbols::cue_lead) = rt.out(symbols::lead) + 0.2f;
+    // What is tested is the reconnection, not the timing (other tests hold strokes to their
+    // time): a second of margin over the lead, so that a loaded machine stalling the control
+    // thread or the controller for a moment does not make the cue one that cannot be played.
+    const float dropped_before = rt.out(symbols::cues_dropped);
+    rt.host.control(symbols::cue_lead) = rt.out(symbols::lead) + 1.0f;
     rt.cue({64, 67, 71}); // E G B
     std::set<int> heard;
     ASSERT_TRUE(rt.run_until([&] {
@@ -288,7 +307,8 @@ TEST(RobotPlugin, ARobotAtAPatchedAddressIsReconnectedAfterItDiesAndSavedInState
             if (e.on)
                 heard.insert(e.note % 12);
         return heard.size() == 3;
-    }));
+    })) << rt.counters()
+        << "\n(dropped before this cue: " << dropped_before << ")";
     EXPECT_EQ(heard, (std::set<int>{4, 7, 11}));
 
     // The address is in the plugin's state, and comes back with it.

@@ -17,6 +17,7 @@ add_library(duet_ui_widgets STATIC
     plugin_strip.cpp
     robot_panel.cpp
     value_text.cpp)
+duet_unity_build(duet_ui_widgets)
 set_target_properties(duet_ui_widgets PROPERTIES AUTOMOC ON)
 target_include_directories(duet_ui_widgets PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/..")
 target_link_libraries(duet_ui_widgets PUBLIC duet_ui_plots duet_core Qt6::Widgets Qt6::Charts
