@@ -34,6 +34,8 @@ set(DUET_CPU_BOUND_MODULES data model judge robot)
 # Duet's plugins under their default client names ("Duet Accompanist", ...) hold this lock, so
 # never two at once; the others name every client uniquely (JackServer::client_name, a suffix).
 set(DUET_DEFAULT_CLIENT_NAMES duet-default-client-names)
+# The longest tests carry a COST (about their seconds) so that ctest starts them first, also on a
+# fresh clone that has no timings of its own yet, rather than leaving them for a tail at the end.
 
 # One test executable per core module, from the files in tests/core/<module>/.
 foreach(module IN LISTS DUET_CORE_MODULES)

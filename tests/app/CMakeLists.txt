@@ -16,7 +16,7 @@ if(DUET_BUILD_GUI)
     target_link_libraries(duet_test_app PRIVATE duet_ui_plots)
     target_compile_definitions(duet_test_app PRIVATE DUET_HAVE_PLOTS)
 endif()
-gtest_discover_tests(duet_test_app DISCOVERY_TIMEOUT 30 PROPERTIES LABELS "app" PROCESSORS 2)
+gtest_discover_tests(duet_test_app DISCOVERY_TIMEOUT 30 PROPERTIES LABELS "app" PROCESSORS 2 COST 30)
 
 # duet-ursim launched as a process, reached by the RTDE client over loopback.
 add_executable(duet_test_ursim ursim_test.cpp)

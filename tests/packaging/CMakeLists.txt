@@ -6,5 +6,5 @@ add_test(NAME packaging.deb
          COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/deb_test.sh" "${CMAKE_CPACK_COMMAND}"
                  "${PROJECT_BINARY_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/deb" "${PROJECT_VERSION}"
                  "${DUET_LV2_INSTALL_DIR}")
-set_tests_properties(packaging.deb PROPERTIES LABELS "packaging" PROCESSORS 2 TIMEOUT 600
+set_tests_properties(packaging.deb PROPERTIES LABELS "packaging" PROCESSORS 2 COST 100 TIMEOUT 600
                      RESOURCE_LOCK ${DUET_DEFAULT_CLIENT_NAMES})

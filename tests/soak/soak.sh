@@ -65,7 +65,13 @@ cat "$out/duet.log" >&2
 [ "$status" -eq 0 ] || { echo "soak: duet exited with status $status" >&2; exit 1; }
 
 # The figures.
+# jackd writes one "Process error" per cycle that missed its deadline, and one XRun line for each
+# client that had not finished in it (every client after a late one in the graph).
+late_cycles=$(grep -c 'ProcessGraphAsyncMaster: Process error' "$out/jackd.log" || true)
 client_xruns=$(grep -cE 'JackEngine::XRun: client (= )?Duet' "$out/jackd.log" || true)
+blamed=$(grep -E 'JackEngine::XRun: client (= )?Duet' "$out/jackd.log" |
+    sed -E 's/.*client (= )?(Duet [A-Za-z ]+) (was not finished|finished after).*/\2/' |
+    sort | uniq -c | sort -rn | awk '{ n = $1; $1 = ""; printf "%s%s %d", sep, substr($0, 2), n; sep = ", " }')
 other_client_xruns=$(grep -E 'JackEngine::XRun: client' "$out/jackd.log" | grep -vcE 'client (= )?Duet' || true)
 driver_xruns=$(grep -c 'JackTimedDriver::Process XRun' "$out/jackd.log" || true)
 # The first sample after a minute (or after a tenth of a shorter run) is the reference.
@@ -81,7 +87,8 @@ playbacks=$(sed -nE 's/^player: ([0-9]+) playbacks.*/\1/p' "$out/duet.log")
 bars_played=$(sed -nE 's/^player: .* ([0-9]+) bars played.*/\1/p' "$out/duet.log")
 
 problems=()
-[ "$client_xruns" -eq 0 ] || problems+=("$client_xruns xruns caused by Duet's clients")
+[ "$client_xruns" -eq 0 ] ||
+    problems+=("$late_cycles cycles missed their deadline, with $client_xruns of Duet's clients unfinished")
 awk -v g="$growth" 'BEGIN { exit !(g <= 5.0) }' || problems+=("resident memory grew $growth %")
 [ "${sounding:-1}" -eq 0 ] || problems+=("${sounding:-?} notes still sounding at the end")
 [ -n "$bars_measured" ] && [ -n "$bars_played" ] &&
@@ -96,7 +103,9 @@ awk -v g="$growth" 'BEGIN { exit !(g <= 5.0) }' || problems+=("resident memory g
     echo
     echo "| figure | value | goal |"
     echo "| --- | ---: | --- |"
-    echo "| xruns the server blames on Duet's clients | $client_xruns | 0 |"
+    echo "| cycles that missed their deadline (jackd's \"Process error\") | $late_cycles | 0 |"
+    echo "| clients not finished in them, Duet's (lines of jackd's log) | $client_xruns | 0 |"
+    echo "| by client | ${blamed:-none} | |"
     echo "| xruns blamed on other clients | $other_client_xruns | |"
     echo "| driver xruns (the machine: the dummy timer woke late) | $driver_xruns | |"
     echo "| resident memory after $warm s | $((rss_ref / 1024)) MiB | |"

@@ -8,4 +8,4 @@ add_executable(duet_test_train ${train_tests})
 target_link_libraries(duet_test_train PRIVATE duet_train duet_test_support duet_warnings
                       GTest::gtest_main GTest::gmock)
 add_test(NAME train COMMAND duet_test_train)
-set_tests_properties(train PROPERTIES LABELS "train" PROCESSORS 2)
+set_tests_properties(train PROPERTIES LABELS "train" PROCESSORS 2 COST 60)

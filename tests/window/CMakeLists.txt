@@ -17,7 +17,7 @@ target_link_libraries(duet_test_window PRIVATE duet_window duet_test_support due
 target_compile_definitions(duet_test_window PRIVATE DUET_EXE="$<TARGET_FILE:duet>")
 add_dependencies(duet_test_window duet duet_lv2_accompanist duet_lv2_meter duet_lv2_robot)
 gtest_discover_tests(duet_test_window DISCOVERY_TIMEOUT 30
-                     PROPERTIES LABELS "integration" TIMEOUT 300
+                     PROPERTIES LABELS "integration" TIMEOUT 300 COST 20
                                 RESOURCE_LOCK ${DUET_DEFAULT_CLIENT_NAMES}
                                 ENVIRONMENT "LV2_PATH=${DUET_LV2_BUILD_DIR}")
 
