@@ -7,6 +7,8 @@
 
 #include <chrono>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -43,6 +45,29 @@ protected:
     }
 
     FakeNsmServer fake;
+};
+
+/// An announced client (":dirty:") whose handlers record what they are asked to do.
+class NsmRecordingClientTest : public NsmClientTest {
+protected:
+    void SetUp() override {
+        handlers.open = [this](const std::string& path, const std::string&, const std::string&) {
+            opened.push_back(path);
+            return Result::success();
+        };
+        handlers.save = [this] {
+            ++saves;
+            return Result::success();
+        };
+        handlers.session_is_loaded = [this] { ++loaded; };
+        client = announced_client(":dirty:", handlers);
+    }
+
+    Handlers handlers;
+    std::unique_ptr<Client> client;
+    std::vector<std::string> opened; ///< the paths of the opens, in order
+    int saves = 0;
+    int loaded = 0; ///< session_is_loaded notifications
 };
 
 } // namespace duet::nsm::test

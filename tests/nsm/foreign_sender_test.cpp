@@ -43,27 +43,7 @@ private:
     lo_server server_;
 };
 
-class NsmForeignSenderTest : public NsmClientTest {
-protected:
-    void SetUp() override {
-        handlers.open = [this](const std::string& path, const std::string&, const std::string&) {
-            opened.push_back(path);
-            return Result::success();
-        };
-        handlers.save = [this] {
-            ++saves;
-            return Result::success();
-        };
-        handlers.session_is_loaded = [this] { ++loaded; };
-        client = announced_client(":dirty:", handlers);
-    }
-
-    Handlers handlers;
-    std::unique_ptr<Client> client;
-    std::vector<std::string> opened;
-    int saves = 0;
-    int loaded = 0;
-};
+using NsmForeignSenderTest = NsmRecordingClientTest;
 
 TEST_F(NsmForeignSenderTest, ListensOnLoopbackForALocalManager) {
     EXPECT_EQ(client->local_address(), "127.0.0.1");

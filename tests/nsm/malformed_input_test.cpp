@@ -22,18 +22,10 @@ std::string osc_string(const std::string& s) {
     return out;
 }
 
-class NsmMalformedInputTest : public NsmClientTest {
+class NsmMalformedInputTest : public NsmRecordingClientTest {
 protected:
     void SetUp() override {
-        handlers.open = [this](const std::string& path, const std::string&, const std::string&) {
-            opened.push_back(path);
-            return Result::success();
-        };
-        handlers.save = [this] {
-            ++saves;
-            return Result::success();
-        };
-        client = announced_client(":dirty:", handlers);
+        NsmRecordingClientTest::SetUp();
         after_announce = fake.received().size();
     }
 
@@ -48,10 +40,6 @@ protected:
         EXPECT_EQ(client->manager_name(), "Fake Session Manager");
     }
 
-    Handlers handlers;
-    std::unique_ptr<Client> client;
-    std::vector<std::string> opened;
-    int saves = 0;
     std::size_t after_announce = 0;
 };
 
