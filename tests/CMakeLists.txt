@@ -29,11 +29,15 @@ set(DUET_REAL_TIME_MODULES model metrics accompany robot rtde)
 # planner's and the safety's property tests, training) takes two of those jobs (PROCESSORS 2), so
 # such tests never run more than one per core. The arm's tests run alone (RUN_SERIAL).
 set(DUET_CPU_BOUND_MODULES data model judge robot)
-# JACK 2 names a client's socket after the client and the user, not the server: two clients of one
-# name opening at the same moment on two private servers trip over each other. Tests that open
-# Duet's plugins under their default client names ("Duet Accompanist", ...) hold this lock, so
-# never two at once; the others name every client uniquely (JackServer::client_name, a suffix).
-set(DUET_DEFAULT_CLIENT_NAMES duet-default-client-names)
+# One lock, DUET_JACK_EXCLUSIVE, for the JACK tests that cannot share the machine with each other:
+# - those that open Duet's plugins under their default client names ("Duet Accompanist", ...):
+#   JACK 2 names a client's socket after the client and the user, not the server, so two clients
+#   of one name opening at the same moment on two private servers trip over each other (the
+#   others name every client uniquely: JackServer::client_name, a suffix);
+# - those that need a take without an xrun (frame-exact comparisons, played again when a take
+#   had one): four private servers' takes at once on two cores left every take of some with one.
+# They run one at a time, beside the tests that do neither.
+set(DUET_JACK_EXCLUSIVE duet-jack-exclusive)
 # The longest tests carry a COST (about their seconds) so that ctest starts them first, also on a
 # fresh clone that has no timings of its own yet, rather than leaving them for a tail at the end.
 

@@ -31,5 +31,5 @@ add_dependencies(duet_test_host_jack duet_lv2_accompanist duet_lv2_meter)
 # arguments.
 gtest_discover_tests(duet_test_host_jack DISCOVERY_TIMEOUT 30
                      PROPERTIES LABELS "integration" TIMEOUT 300
-                                RESOURCE_LOCK ${DUET_DEFAULT_CLIENT_NAMES}
+                                RESOURCE_LOCK ${DUET_JACK_EXCLUSIVE}
                                 ENVIRONMENT "LV2_PATH=${host_test_lv2_path}")

@@ -8,4 +8,4 @@ add_executable(duet_test_integration_jack
 target_link_libraries(duet_test_integration_jack PRIVATE duet_jack duet_test_support duet_warnings
                       GTest::gtest_main GTest::gmock)
 gtest_discover_tests(duet_test_integration_jack DISCOVERY_TIMEOUT 30
-                     PROPERTIES LABELS "integration;jack")
+                     PROPERTIES LABELS "integration;jack" RESOURCE_LOCK ${DUET_JACK_EXCLUSIVE})

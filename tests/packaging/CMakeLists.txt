@@ -7,4 +7,4 @@ add_test(NAME packaging.deb
                  "${PROJECT_BINARY_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/deb" "${PROJECT_VERSION}"
                  "${DUET_LV2_INSTALL_DIR}")
 set_tests_properties(packaging.deb PROPERTIES LABELS "packaging" PROCESSORS 2 COST 100 TIMEOUT 600
-                     RESOURCE_LOCK ${DUET_DEFAULT_CLIENT_NAMES})
+                     RESOURCE_LOCK ${DUET_JACK_EXCLUSIVE})

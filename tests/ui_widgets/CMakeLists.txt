@@ -24,5 +24,5 @@ target_link_libraries(duet_test_ui_widgets_jack PRIVATE duet_window_surfaces due
 add_dependencies(duet_test_ui_widgets_jack ${ui_widgets_plugins})
 gtest_discover_tests(duet_test_ui_widgets_jack DISCOVERY_TIMEOUT 30
                      PROPERTIES LABELS "integration" TIMEOUT 300
-                                RESOURCE_LOCK ${DUET_DEFAULT_CLIENT_NAMES}
+                                RESOURCE_LOCK ${DUET_JACK_EXCLUSIVE}
                                 ENVIRONMENT "LV2_PATH=${ui_widgets_lv2_path}")

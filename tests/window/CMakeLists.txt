@@ -18,7 +18,7 @@ target_compile_definitions(duet_test_window PRIVATE DUET_EXE="$<TARGET_FILE:duet
 add_dependencies(duet_test_window duet duet_lv2_accompanist duet_lv2_meter duet_lv2_robot)
 gtest_discover_tests(duet_test_window DISCOVERY_TIMEOUT 30
                      PROPERTIES LABELS "integration" TIMEOUT 300 COST 20
-                                RESOURCE_LOCK ${DUET_DEFAULT_CLIENT_NAMES}
+                                RESOURCE_LOCK ${DUET_JACK_EXCLUSIVE}
                                 ENVIRONMENT "LV2_PATH=${DUET_LV2_BUILD_DIR}")
 
 # The window on a real X server (Xvfb): the run that plays the melody, saving
@@ -30,7 +30,7 @@ if(DUET_XVFB_RUN)
                      "$<TARGET_FILE:duet_test_window>"
                      "--gtest_filter=MainWindowTest.AMelodyPlayedMovesTheChordLaneTheMetersAndThePianoRoll")
     set_tests_properties(window_under_xvfb PROPERTIES LABELS "integration"
-                         RESOURCE_LOCK ${DUET_DEFAULT_CLIENT_NAMES}
+                         RESOURCE_LOCK ${DUET_JACK_EXCLUSIVE}
                          TIMEOUT 300
                          ENVIRONMENT "LV2_PATH=${DUET_LV2_BUILD_DIR};QT_QPA_PLATFORM=xcb;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/xcb.supp")
 endif()
