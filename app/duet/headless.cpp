@@ -12,7 +12,6 @@
 #include <chrono>
 #include <cmath>
 #include <csignal>
-#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
@@ -41,11 +40,10 @@ int run_supervised(const engine::Session& session, engine::RehearsalOptions opti
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
     const auto began = clock::now();
-    std::optional<clock::time_point> melody_done;
-    std::uint32_t playbacks = 0; // the player's playbacks once the latest start is taken up
+    PlaybackLoop loop_state(loop, seconds);
     const auto start = [&] {
         if (Rehearsal* r = supervisor.rehearsal(); r && r->player()) {
-            playbacks = r->player()->playbacks() + 1;
+            loop_state.starting(*r->player());
             r->start_player(0.5);
             std::printf("playing %s\n", r->melody_path().string().c_str());
         }
@@ -59,24 +57,17 @@ int run_supervised(const engine::Session& session, engine::RehearsalOptions opti
         if (event == Supervisor::Event::restored)
             start();
         const double elapsed = std::chrono::duration<double>(clock::now() - began).count();
-        const bool time_up = seconds > 0.0 && elapsed >= seconds;
         Rehearsal* r = supervisor.rehearsal();
-        if (time_up && !(loop && r && r->player()))
+        const bool playing = r && r->player();
+        if (seconds > 0.0 && elapsed >= seconds && !(loop && playing))
             break;
-        if ((seconds == 0.0 || loop) && r && r->player()) {
-            if (!melody_done && r->player()->playbacks() >= playbacks && r->player()->finished())
-                melody_done = clock::now();
+        if (playing) {
             const double bar = 60.0 / r->melody_bpm() * r->beats_per_bar();
-            const double since =
-                melody_done ? std::chrono::duration<double>(clock::now() - *melody_done).count()
-                            : 0.0;
-            // A loop begins no playback once the seconds are up: it ends like a single one.
-            if (loop && !time_up && melody_done && since >= bar) {
-                start();
-                melody_done.reset();
-            } else if ((!loop || time_up) && melody_done && since >= 2.0 * bar) {
+            const PlaybackLoop::Step next = loop_state.step(*r->player(), bar, elapsed);
+            if (next == PlaybackLoop::Step::end)
                 break;
-            }
+            if (next == PlaybackLoop::Step::start_again)
+                start();
         }
         std::this_thread::sleep_for(std::chrono::milliseconds(50));
     }

@@ -7,7 +7,6 @@
 #include "score/melody_file.hpp"
 
 #include <chrono>
-#include <cstdint>
 #include <cstdlib>
 #include <memory>
 #include <optional>
@@ -56,6 +55,26 @@ Session new_session(const std::string& suffix) {
     return s;
 }
 
+void PlaybackLoop::starting(const jack::MidiPlayer& player) {
+    wanted_ = player.playbacks() + 1;
+    finished_at_.reset();
+}
+
+PlaybackLoop::Step PlaybackLoop::step(const jack::MidiPlayer& player, double bar, double elapsed) {
+    if (!loop_ && seconds_ > 0.0)
+        return Step::wait; // the seconds end the run, wherever the player is
+    if (!finished_at_ && player.playbacks() >= wanted_ && player.finished())
+        finished_at_ = Clock::now();
+    if (!finished_at_)
+        return Step::wait;
+    const double since = std::chrono::duration<double>(Clock::now() - *finished_at_).count();
+    // A loop begins no playback once the seconds are up: it ends like a single one.
+    const bool again = loop_ && !(seconds_ > 0.0 && elapsed >= seconds_);
+    if (again)
+        return since >= bar ? Step::start_again : Step::wait;
+    return since >= 2.0 * bar ? Step::end : Step::wait;
+}
+
 PlayResult play_headless(Rehearsal& rehearsal, const PlayOptions& options,
                          const volatile bool* stop) {
     using clock = std::chrono::steady_clock;
@@ -68,20 +87,17 @@ PlayResult play_headless(Rehearsal& rehearsal, const PlayOptions& options,
         while (!recorder->connected() && clock::now() < until)
             std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
+    jack::MidiPlayer* player = rehearsal.player();
+    PlaybackLoop loop(options.loop, options.seconds);
     jack_nframes_t start = 0;
-    if (rehearsal.player())
+    if (player) {
+        loop.starting(*player);
         start = rehearsal.start_player(0.5);
-    else if (recorder)
+    } else if (recorder) {
         start = recorder->now(); // a live take: from now
+    }
     const auto began = clock::now();
     const double bar = 60.0 / rehearsal.melody_bpm() * rehearsal.beats_per_bar();
-    const auto seconds_since = [](clock::time_point t) {
-        return std::chrono::duration<double>(clock::now() - t).count();
-    };
-    jack::MidiPlayer* player = rehearsal.player();
-    std::optional<clock::time_point> finished_at;
-    std::optional<clock::time_point> stopped_at; // a loop's end
-    std::uint32_t playbacks = 1; // started; a restart counts once the process thread takes it
     for (;;) {
         if (stop && *stop)
             break;
@@ -91,26 +107,17 @@ PlayResult play_headless(Rehearsal& rehearsal, const PlayOptions& options,
         }
         if (recorder)
             recorder->poll();
-        if (player && !finished_at && player->playbacks() >= playbacks && player->finished())
-            finished_at = clock::now();
-        if (stopped_at) {
-            if (seconds_since(*stopped_at) >= 2.0 * bar)
-                break;
-        } else if (options.loop && player) {
-            // No playback begins once the seconds are up; the one playing goes to its end.
-            const bool time_up = options.seconds > 0.0 && seconds_since(began) >= options.seconds;
-            if (finished_at && time_up) {
-                stopped_at = finished_at;
-            } else if (finished_at && seconds_since(*finished_at) >= bar) {
-                player->start_next_period();
-                ++playbacks;
-                finished_at.reset();
-            }
-        } else if (options.seconds > 0.0) {
-            if (seconds_since(began) >= options.seconds)
-                break;
-        } else if (finished_at && seconds_since(*finished_at) >= 2.0 * bar) {
+        const double elapsed = std::chrono::duration<double>(clock::now() - began).count();
+        if (!options.loop && options.seconds > 0.0 && elapsed >= options.seconds)
             break;
+        if (player) {
+            const PlaybackLoop::Step next = loop.step(*player, bar, elapsed);
+            if (next == PlaybackLoop::Step::end)
+                break;
+            if (next == PlaybackLoop::Step::start_again) {
+                loop.starting(*player);
+                player->start_next_period();
+            }
         }
         std::this_thread::sleep_for(std::chrono::milliseconds(50));
     }

@@ -4,7 +4,10 @@
 #include "engine/session.hpp"
 #include "engine/take.hpp"
 
+#include <chrono>
+#include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 
 namespace duet::engine {
@@ -35,6 +38,28 @@ struct PlayOptions {
     /// Record the take (what feeds the accompanist, and its chords) and write it here; empty: no
     /// take. Without a player the take starts when the run does.
     std::filesystem::path take_dir;
+};
+
+/// When a headless run's player plays again and when the run ends, as PlayOptions says: after a
+/// playback, with `loop` and the seconds not up, a bar's rest and the next playback; otherwise two
+/// bars for the last chord and the end. Without `loop`, a run with seconds ends when they are up,
+/// wherever the player is (the caller checks; step() then only waits). Polled by one thread.
+class PlaybackLoop {
+public:
+    enum class Step { wait, start_again, end };
+
+    PlaybackLoop(bool loop, double seconds) : loop_(loop), seconds_(seconds) {}
+    /// Call just before asking `player` to start: its end counts only once that start is taken.
+    void starting(const jack::MidiPlayer& player);
+    /// What to do now, `elapsed` seconds into the run, with bars of `bar` seconds.
+    Step step(const jack::MidiPlayer& player, double bar, double elapsed);
+
+private:
+    using Clock = std::chrono::steady_clock;
+    bool loop_;
+    double seconds_;
+    std::uint32_t wanted_ = 0; ///< the player's playbacks once the latest start is taken up
+    std::optional<Clock::time_point> finished_at_;
 };
 
 /// What a headless run did.
