@@ -8,8 +8,8 @@ add_library(duet_session STATIC session.cpp)
 target_include_directories(duet_session PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/..")
 target_link_libraries(duet_session PRIVATE nlohmann_json::nlohmann_json duet_warnings)
 
-add_library(duet_engine STATIC server.cpp synth_client.cpp rehearsal.cpp take.cpp demo.cpp
-            supervisor.cpp transport.cpp)
+add_library(duet_engine STATIC server.cpp synth_client.cpp rehearsal.cpp arm_link.cpp take.cpp
+            demo.cpp supervisor.cpp transport.cpp)
 duet_unity_build(duet_engine)
 target_include_directories(duet_engine PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/.."
                            PRIVATE "${PROJECT_SOURCE_DIR}/plugins")

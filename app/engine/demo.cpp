@@ -37,6 +37,12 @@ Session demo_session(const std::filesystem::path& melody, const std::string& suf
     s.player.enabled = true;
     s.player.client_name = "Duet Player" + suffix;
     s.player.melody = std::filesystem::absolute(melody).string();
+    // The player plays like a person, so that the meters have something to show: the tempo
+    // breathes by ±4 % over eight bars and each onset is 12 ms off (sd), the same take every time.
+    s.player.drift = 0.04;
+    s.player.drift_period_bars = 8.0;
+    s.player.jitter = 0.012;
+    s.player.seed = 7;
     s.synth.client_name = "Duet Synth" + suffix;
     s.robot.mode = "simulation";
     return s;
@@ -105,6 +111,7 @@ PlayResult play_headless(Rehearsal& rehearsal, const PlayOptions& options,
             result.problem = "the JACK server went away: " + rehearsal.server_problem();
             return result;
         }
+        rehearsal.follow_arm_and_say();
         if (recorder)
             recorder->poll();
         const double elapsed = std::chrono::duration<double>(clock::now() - began).count();

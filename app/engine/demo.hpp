@@ -15,9 +15,11 @@ namespace duet::engine {
 /// The bundled demo melody (Ode to Joy): $DUET_RESOURCES/melodies/..., else the source tree's.
 std::filesystem::path default_demo_melody();
 
-/// The demo session, built in code: the player plays `melody` into the accompanist, whose chords
-/// go to the synth and the meter (with the melody), and whose cues go to the robot in simulation
-/// mode. The accompanist's tempo prior and the meter's grid follow the melody's written tempo.
+/// The demo session, built in code: the player plays `melody` into the accompanist as a person
+/// might (a gentle drift of ±4 % over 8 bars and 12 ms of onset jitter, seed 7), whose cues go to
+/// the robot in simulation mode; the arm's keys sound through the synth and are measured by the
+/// meter against the melody (ArmLink). The accompanist's tempo prior and the meter's grid follow
+/// the melody's written tempo.
 /// `suffix` is appended to every client name (tests run several servers at once).
 Session demo_session(const std::filesystem::path& melody, const std::string& suffix = {});
 

@@ -10,8 +10,10 @@
 #include "synth/soundfont.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <stdexcept>
+#include <thread>
 
 #include <jack/jack.h>
 
@@ -101,6 +103,15 @@ Rehearsal::Rehearsal(const Session& session, RehearsalOptions options)
     if (session_.player.enabled)
         open_player();
     connect_all();
+    // The arm reports the lead it needs from its first period on: the accompanist is told it
+    // before the first note. Bounded: an arm that does not run says why in its status.
+    if (host::PluginInstance* arm = robot(); arm && !arm->bypassed()) {
+        const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(3);
+        while (!(arm->control(rob::symbols::lead) > 0.0f) &&
+               std::chrono::steady_clock::now() < until)
+            std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    follow_arm_and_say();
 }
 
 Rehearsal::~Rehearsal() = default;
@@ -176,16 +187,11 @@ void Rehearsal::connect_all() {
         if (player_ && acc_instance)
             try_connect(player_->port_name(),
                         acc_instance->jack_port_name(acc::symbols::melody_in));
-        if (acc_instance && synth_)
-            try_connect(acc_instance->jack_port_name(acc::symbols::chords_out), synth_->midi_in());
         if (acc_instance && arm)
             try_connect(acc_instance->jack_port_name(acc::symbols::cue_out),
                         arm->jack_port_name(rob::symbols::cue_in));
         if (met_instance && player_)
             try_connect(player_->port_name(), met_instance->jack_port_name(met::symbols::human_in));
-        if (met_instance && acc_instance)
-            try_connect(acc_instance->jack_port_name(acc::symbols::chords_out),
-                        met_instance->jack_port_name(met::symbols::partner_in));
     }
     if (synth_ && session_.synth.connect_to_playback) {
         if (synth_->connect_to_playback() == 0)
@@ -257,6 +263,19 @@ std::vector<jack::Client*> Rehearsal::clients() const {
     if (player_)
         all.push_back(&player_->client());
     return all;
+}
+
+std::vector<std::string> Rehearsal::foreign_midi_outputs() const {
+    std::set<std::string> ours(ignored_.begin(), ignored_.end());
+    for (jack::Client* c : clients())
+        ours.insert(c->name());
+    std::vector<std::string> found;
+    for (const std::string& name :
+         list_ports(observer_->handle(), JACK_DEFAULT_MIDI_TYPE, JackPortIsOutput))
+        if (!ours.contains(client_of(name)))
+            found.push_back(name);
+    std::sort(found.begin(), found.end());
+    return found;
 }
 
 std::vector<Connection> Rehearsal::connections() const {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "engine/arm_link.hpp"
 #include "engine/server.hpp"
 #include "engine/session.hpp"
 #include "engine/synth_client.hpp"
@@ -42,12 +43,14 @@ struct RehearsalOptions {
 /// the built-in synth and player when the session enables them, then makes the session's
 /// connections and, with default_connections, the default ones:
 ///   player:midi_out → accompanist:melody_in, meter:human_in
-///   accompanist:chords_out → synth:midi_in, meter:partner_in
 ///   accompanist:cue_out → robot:cue_in
 ///   synth:out_L/out_R → the first two playback ports (synth.connect_to_playback)
 ///   first hardware MIDI capture port → accompanist:melody_in, meter:human_in
 ///     (keyboard.auto_connect)
-/// (the accompanist, robot and meter being the first plugins of those URIs). A connection whose
+/// (the accompanist, robot and meter being the first plugins of those URIs). What feeds the
+/// synth and the meter's partner_in, and the accompanist's lead, follow the arm (ArmLink): the
+/// chords without an active arm, the arm's keys in simulation or emulator mode, the piano's MIDI
+/// out in robot mode; follow_arm() keeps them so as the session changes. A connection whose
 /// ports do not exist (a keyboard that is not plugged in) is reported through `say` and skipped;
 /// anything else that fails (a plugin that is not installed, a state that does not apply, a
 /// control the plugin does not have, no soundfont) throws, and then nothing is left open: no
@@ -110,6 +113,25 @@ public:
     bool server_alive() const;
     std::string server_problem() const;
 
+    /// Keeps the lead and the partner true to the arm (ArmLink::update); returns true when they
+    /// changed. The polling thread calls it (the window's timer, the headless loop).
+    bool follow_arm() { return arm_link_.update(); }
+    /// follow_arm(), saying the new state through the options' `say` when it changed.
+    void follow_arm_and_say() {
+        if (follow_arm())
+            say(arm_link_.describe());
+    }
+    const ArmLink& arm_link() const { return arm_link_; }
+    /// The real piano's MIDI output, measured as the partner in robot mode (the session's
+    /// robot.piano_port); saved by capture().
+    const std::string& piano_port() const { return session_.robot.piano_port; }
+    void set_piano_port(const std::string& port) { session_.robot.piano_port = port; }
+    /// The MIDI output ports of clients other than the session's and the engine's own (a
+    /// keyboard, a piano), sorted.
+    std::vector<std::string> foreign_midi_outputs() const;
+    /// The engine's own client, which watches and edits the graph.
+    jack::Client& graph() const { return *observer_; }
+
     /// The connections that could not be made when opening, as "A -> B: why".
     const std::vector<std::string>& warnings() const { return warnings_; }
 
@@ -136,6 +158,7 @@ private:
     std::filesystem::path melody_path_;
     std::set<std::string> ignored_;
     std::vector<std::string> warnings_;
+    ArmLink arm_link_{*this};
 };
 
 /// The URIs of the project's plugins.

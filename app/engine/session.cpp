@@ -76,6 +76,9 @@ public:
     bool boolean_or(const std::string& name, bool fallback) const {
         return object_.contains(name) ? boolean(name) : fallback;
     }
+    std::string string_or(const std::string& name, const std::string& fallback) const {
+        return object_.contains(name) ? string(name) : fallback;
+    }
     double number(const std::string& name, double low, double high) const {
         const double v = field(name, json::value_t::number_float, "a number").get<double>();
         if (!std::isfinite(v) || v < low || v > high)
@@ -209,6 +212,7 @@ Session read_session(const json& doc, const std::string& source) {
     if (session.robot.mode != "simulation" && session.robot.mode != "emulator" &&
         session.robot.mode != "robot")
         robot.fail("mode", "'" + session.robot.mode + "' is not simulation, emulator or robot");
+    session.robot.piano_port = robot.string_or("piano_port", {});
 
     const Reader keyboard = top.object("keyboard");
     session.keyboard.auto_connect = keyboard.boolean("auto_connect");
@@ -248,7 +252,7 @@ json to_json(const Session& s) {
               {"client_name", s.synth.client_name},
               {"soundfont", s.synth.soundfont},
               {"connect_to_playback", s.synth.connect_to_playback}}},
-            {"robot", {{"mode", s.robot.mode}}},
+            {"robot", {{"mode", s.robot.mode}, {"piano_port", s.robot.piano_port}}},
             {"keyboard", {{"auto_connect", s.keyboard.auto_connect}, {"port", s.keyboard.port}}}};
 }
 

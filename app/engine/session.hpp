@@ -72,6 +72,9 @@ struct SynthSettings {
 /// The robot: which mode its plugin runs in. Its controller's address is in the plugin's state.
 struct RobotSettings {
     std::string mode = "simulation"; ///< "simulation", "emulator" or "robot"
+    /// In robot mode the real piano sounds: its MIDI output ("client:port") is the partner the
+    /// meter measures. Empty: none named yet.
+    std::string piano_port;
 
     friend bool operator==(const RobotSettings&, const RobotSettings&) = default;
 };
@@ -90,8 +93,8 @@ struct KeyboardSettings {
 /// (array of {"uri", "name", "controls": {symbol: number}, "state": string, "bypassed": bool}),
 /// "connections" (array of {"source", "destination"}), "player", "synth", "robot", "keyboard"
 /// (objects with the fields of the structs of those names). Every field is required and typed,
-/// except a plugin's "bypassed" (false when absent: files written before it); unknown fields are
-/// ignored.
+/// except a plugin's "bypassed" (false when absent: files written before it) and the robot's
+/// "piano_port" (empty when absent); unknown fields are ignored.
 struct Session {
     static constexpr int format_version = 1;
 

@@ -61,10 +61,8 @@ TakeRecorder::TakeRecorder(Rehearsal& rehearsal)
       chords_(1 << 16, "Duet Take Chords" + rehearsal.helper_suffix(), rehearsal.server_name()) {
     host::PluginInstance& accompanist = accompanist_of(rehearsal);
     melody_in_ = accompanist.jack_port_name(plugins::accompanist::symbols::melody_in);
-    chords_source_ = accompanist.jack_port_name(plugins::accompanist::symbols::chords_out);
     rehearsal.ignore_client(melody_.client().name());
     rehearsal.ignore_client(chords_.client().name());
-    chords_.client().connect(chords_source_, chords_.port_name());
     follow_sources();
 }
 
@@ -73,6 +71,16 @@ TakeRecorder::~TakeRecorder() = default;
 void TakeRecorder::follow_sources() {
     if (!melody_.client().alive())
         return;
+    // The partner is what the human hears and the meter measures (ArmLink).
+    const std::string& partner = rehearsal_.arm_link().state().partner_port;
+    if (partner != chords_source_) {
+        if (!chords_source_.empty() &&
+            chords_.client().connected(chords_source_, chords_.port_name()))
+            chords_.client().disconnect(chords_source_, chords_.port_name());
+        chords_source_ = partner;
+        if (!chords_source_.empty())
+            chords_.client().connect(chords_source_, chords_.port_name());
+    }
     std::vector<std::string> now = melody_.client().connections_of(melody_in_);
     std::sort(now.begin(), now.end());
     if (now == melody_sources_)
@@ -87,7 +95,8 @@ void TakeRecorder::follow_sources() {
 
 bool TakeRecorder::connected() const {
     auto& self = const_cast<TakeRecorder&>(*this);
-    if (!self.chords_.client().connected(chords_source_, self.chords_.port_name()))
+    if (!chords_source_.empty() &&
+        !self.chords_.client().connected(chords_source_, self.chords_.port_name()))
         return false;
     for (const std::string& source : melody_sources_)
         if (!self.melody_.client().connected(source, self.melody_.port_name()))
@@ -138,6 +147,8 @@ RecordedTake TakeRecorder::take(jack_nframes_t start) {
     if (const host::PluginInstance* meter = rehearsal_.meter())
         take.meter = Rehearsal::outputs(*meter);
     take.accompanist = Rehearsal::outputs(accompanist_of(rehearsal_));
+    take.partner_source = chords_source_;
+    take.partner = std::string(name(rehearsal_.arm_link().state().partner));
     if (rehearsal_.player()) {
         take.bpm = rehearsal_.melody_bpm();
         take.beats_per_bar = rehearsal_.beats_per_bar();
@@ -218,6 +229,7 @@ TakeFiles write_take(const RecordedTake& take, const std::filesystem::path& dir)
         {"times", "seconds from the take's start (the player's start frame, or when recording "
                   "began)"},
         {"melody_notes", take.melody.size()},
+        {"partner", {{"port", take.partner_source}, {"what", take.partner}}},
         {"chord_notes", take.chords.size()},
         {"events_lost", take.events_lost},
         {"strokes", strokes},

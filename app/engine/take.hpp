@@ -16,7 +16,11 @@ namespace duet::engine {
 /// at the end.
 struct RecordedTake {
     std::vector<midi::Note> melody;
+    /// The partner, as the human heard it and the meter measured it: the accompanist's chords,
+    /// the arm's struck keys, or the piano's (ArmLink).
     std::vector<midi::Note> chords;
+    std::string partner_source; ///< the port recorded as the partner ("client:port")
+    std::string partner;        ///< what it is ("the chords", "the arm's keys", "the piano")
     std::map<std::string, float> meter;       ///< the meter's output controls, by symbol
     std::map<std::string, float> accompanist; ///< the accompanist's output controls
     double sample_rate = 48000.0;
@@ -30,7 +34,8 @@ struct RecordedTake {
 /// Records a take of a rehearsal: two MidiRecorders, opened as helper clients that capture()
 /// leaves out. The human's is connected to whatever feeds the accompanist's melody_in (the
 /// built-in player, a keyboard, both) and follows that as it is repatched (poll()); the
-/// partner's to the accompanist's chords_out.
+/// partner's to what the human hears and the meter measures (Rehearsal::arm_link(): chords_out,
+/// the arm's keys_out, or the piano's MIDI out), following it as the arm changes.
 class TakeRecorder {
 public:
     /// Opens the recorders and connects them; throws std::logic_error when the rehearsal has no

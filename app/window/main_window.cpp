@@ -185,6 +185,13 @@ void MainWindow::build_layout() {
     robot_panel_ = new ui::RobotPanel(arm_model_);
     connect(robot_panel_, &ui::RobotPanel::calibrate_requested, this,
             [this] { open_calibration_editor(); });
+    connect(robot_panel_, &ui::RobotPanel::piano_port_chosen, this, [this](const QString& port) {
+        if (engine::Rehearsal* r = rehearsal()) {
+            r->set_piano_port(port.toStdString());
+            r->follow_arm();
+            show_status(tr("The piano's MIDI output: %1").arg(port.isEmpty() ? tr("none") : port));
+        }
+    });
 
     auto* main = new QSplitter(Qt::Horizontal);
     main->addWidget(rack_scroll);
@@ -373,6 +380,7 @@ void MainWindow::bind() {
     meter_panel_->set_surface(surface_of(r->meter()));
     meter_panel_->clear();
     robot_panel_->set_surface(surface_of(r->robot()));
+    offer_piano_ports();
     piano_roll_->clear();
     refill_remove_menu();
     const auto rate = r->sample_rate();
@@ -601,6 +609,29 @@ ui::CalibrationEditor* MainWindow::open_calibration_editor() {
 
 // ---- the timer ----------------------------------------------------------------------------------
 
+QString MainWindow::partner_text(const engine::ArmLinkState& state) {
+    QString what = QString::fromStdString(std::string(engine::name(state.partner)));
+    if (state.partner == engine::PartnerSource::none)
+        return tr("nothing: choose the piano's MIDI output (robot mode)");
+    if (state.partner == engine::PartnerSource::arm_keys)
+        what += tr(" (%1 mode)").arg(QString::fromStdString(state.mode));
+    return tr("%1 — %2").arg(what, QString::fromStdString(state.partner_port));
+}
+
+void MainWindow::offer_piano_ports() {
+    engine::Rehearsal* r = rehearsal();
+    if (r == nullptr)
+        return;
+    QStringList ports;
+    for (const std::string& p : r->foreign_midi_outputs())
+        ports << QString::fromStdString(p);
+    if (ports == offered_piano_ports_ && r->piano_port() == offered_piano_port_)
+        return;
+    offered_piano_ports_ = ports;
+    offered_piano_port_ = r->piano_port();
+    robot_panel_->set_piano_ports(ports, QString::fromStdString(r->piano_port()));
+}
+
 void MainWindow::tick() {
     // Nothing may escape a slot; a failure shows in the status bar and the next tick tries again.
     try {
@@ -644,6 +675,8 @@ void MainWindow::refresh_all() {
         for (ui::PluginStrip* strip : strips_)
             strip->refresh();
         chord_lane_->refresh();
+        rehearsal()->follow_arm();
+        meter_panel_->set_partner(partner_text(rehearsal()->arm_link().state()));
         meter_panel_->refresh();
         robot_panel_->refresh();
         if (transport_) {
@@ -651,8 +684,10 @@ void MainWindow::refresh_all() {
             engine::Transport::Monitor m = transport_->monitor(kPianoRollSeconds);
             piano_roll_->show_notes(std::move(m.human), std::move(m.partner), m.now);
         }
-        if (!baseline_ || ticks_ % (1000 / kRefreshMs) == 0)
+        if (!baseline_ || ticks_ % (1000 / kRefreshMs) == 0) {
             check_dirty();
+            offer_piano_ports();
+        }
         update_actions();
     }
 }

@@ -11,6 +11,7 @@
 
 #include <QMainWindow>
 #include <QString>
+#include <QStringList>
 #include <chrono>
 #include <filesystem>
 #include <functional>
@@ -102,6 +103,8 @@ public:
     /// Checks dirty() now. The comparison starts a second after opening (the server's graph takes
     /// the session's connections asynchronously): the first check after that takes the baseline.
     void check_dirty();
+    /// What the meter panel says it measures, from the arm's side of the patch.
+    static QString partner_text(const engine::ArmLinkState& state);
 
     /// The robot's keyboard calibration, as its plugin's state holds it; nullopt without a robot
     /// (or while the server is away).
@@ -174,6 +177,8 @@ protected:
 
 private:
     void refresh_all();
+    /// Gives the robot panel the MIDI outputs a real piano may be on, when they changed.
+    void offer_piano_ports();
     void build_menus();
     void build_transport();
     void build_layout();
@@ -207,6 +212,8 @@ private:
     std::chrono::steady_clock::time_point opened_at_; ///< the baseline is taken a second after
     bool dirty_ = false;
     long ticks_ = 0;
+    QStringList offered_piano_ports_; ///< as last given to the robot panel
+    std::string offered_piano_port_;
     QString status_;
     UnsavedPrompt prompt_;
     RecentSessions recent_;

@@ -15,6 +15,11 @@ namespace {
 
 constexpr std::size_t kReportCapacity = 256;
 constexpr double kNever = std::numeric_limits<double>::infinity();
+/// An automatic pickup is looked for once the onsets reach the last beat of bar 2 (less this),
+/// and taken when a bar-line placement's evidence is this many times that of none, plus half a
+/// beat.
+constexpr double kPickupSlack = 0.25;
+constexpr double kPickupEvidenceRatio = 1.5;
 /// A held note keeps a phrase alive, but not for ever (a stuck key): this many phrase lengths
 /// after the last onset the phrase ends anyway.
 constexpr double kStuckNoteFactor = 8.0;
@@ -143,6 +148,11 @@ void Engine::handle(const midi::MidiEvent& event, std::int64_t frame) noexcept {
         else
             tracker_.observe(time);
         melody_.note_on(pitch, velocity, time);
+        if (pickup_pending_ &&
+            tracker_.position_at(time) >= 2.0 * phrase_bpb_ - 1.0 - kPickupSlack) {
+            pickup_pending_ = false;
+            detect_pickup(time);
+        }
         last_activity_ = time;
         last_onset_ = time;
         if (settings_.harmony == Harmony::listen && settings_.downbeat_window > 0.0 &&
@@ -164,11 +174,17 @@ void Engine::start_phrase(double time) noexcept {
     TempoTrackerTuning tuning;
     tuning.onset_noise = std::max(0.005, settings_.tolerance);
     tracker_ = TempoTracker(tuning);
-    tracker_.start(time, settings_.tempo_bpm, phrase_bpb_);
+    // A pickup set: the first onset is that many beats before bar 1, in a partial bar 0.
+    const double pickup = std::min(settings_.pickup_beats, phrase_bpb_ - 0.5);
+    pickup_pending_ = pickup < 0.0;
+    tracker_.start(time, settings_.tempo_bpm, phrase_bpb_, pickup > 0.0 ? -pickup : 0.0);
+    phrase_start_ = time;
     melody_.clear();
     key_estimator_.clear();
     key_ = settings_.key.value_or(music::Key{});
-    bar_ = 1;
+    bar_ = pickup > 0.0 ? 0 : 1;
+    first_bar_ = bar_;
+    detected_pickup_ = 0.0;
     steps_done_ = 0;
     pushed_ = {};
     decided_ = false;
@@ -186,6 +202,34 @@ void Engine::start_phrase(double time) noexcept {
     template_.reset(std::nullopt);
     if (lstm_ != nullptr)
         lstm_->reset(std::nullopt);
+}
+
+void Engine::detect_pickup(double now) noexcept {
+    // The metrical evidence of the bars so far: the beats each onset on a bar line lasts until
+    // the next onset, for each placement of the bar line a whole number of beats on.
+    const std::size_t n = melody_.collect(phrase_start_, now + 1e-9, now, scratch_);
+    std::array<double, 12> evidence{};
+    const int bpb = std::min(phrase_bpb_, static_cast<int>(evidence.size()));
+    for (std::size_t i = 0; i + 1 < n; ++i) {
+        const double position = tracker_.position_at(scratch_[i].on);
+        const double beat = std::round(position);
+        const double lasts = tracker_.position_at(scratch_[i + 1].on) - position;
+        if (std::abs(position - beat) > 0.2 || !(lasts > 0.25))
+            continue;
+        const long long phase = static_cast<long long>(beat) % bpb;
+        evidence[static_cast<std::size_t>((phase + bpb) % bpb)] += lasts;
+    }
+    std::size_t best = 0;
+    for (std::size_t p = 1; p < static_cast<std::size_t>(bpb); ++p)
+        if (evidence[p] > evidence[best])
+            best = p;
+    // Only clear evidence moves the bar clock: half as much again, and half a beat more.
+    if (best == 0 || evidence[best] < kPickupEvidenceRatio * evidence[0] + 0.5)
+        return;
+    // The bar lines move `best` beats later: the bar being played stretches to the true bar
+    // line (everything the engine schedules is a score position of the tracker).
+    tracker_.shift(-static_cast<double>(best));
+    detected_pickup_ = static_cast<double>(best);
 }
 
 void Engine::end_phrase(std::int64_t frame) noexcept {
@@ -362,7 +406,7 @@ void Engine::decide(std::int64_t frame) noexcept {
     if (settings_.harmony == Harmony::listen)
         chooser_.expect_next_bar(memory_.recall_after(pushed_));
     r.tokens = pushed_;
-    r.played = !is_rest_bar(pushed_);
+    r.played = !is_rest_bar(pushed_) && bar_ >= 1; // bar 1 has no chord, after a pickup neither
     r.probabilities = m.probabilities();
     r.chord =
         settings_.harmony == Harmony::listen
@@ -502,7 +546,7 @@ void Engine::commit_stroke(std::size_t index, std::int64_t frame) noexcept {
 
 void Engine::start_next_bar() noexcept {
     if (settings_.harmony == Harmony::listen) {
-        memory_.remember(heard_tokens_, bar_ == 1);
+        memory_.remember(heard_tokens_, bar_ == first_bar_);
         heard_tokens_ = {};
     }
     ++bar_;

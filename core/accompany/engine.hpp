@@ -58,25 +58,26 @@ struct Status {
 /// Time runs in sample frames. process() takes one period: the human's MIDI events with frames
 /// relative to the period's start, and writes the chord events (`chords`) and the same notes
 /// `lead` earlier (`cues`), each at its exact frame. The first note-on of a phrase is beat 1 of
-/// bar 1; the tempo starts at the prior and follows the human (TempoTracker). As each sixteenth
-/// step of a bar ends, its token is fed to the chord models (both, so either may be chosen at any
-/// time); the next bar's chord is decided at the bar line (DecisionMode::at_bar_line: the cue goes
-/// out then and the chord `lead` later) or `lead` before it from the bar so far, the unheard steps
-/// holding what sounds (DecisionMode::anticipate: cue `lead` early, chord on the bar line). The
-/// bar gets CK strokes, each placed at its step of the tracked beat, committed `lead` before it
-/// sounds, and released `release_gap` before the next. With Harmony::listen a ChordChooser hears
-/// every sixteenth of the phrase (an HMM forward filter over the chords, the model's
-/// probabilities weighing in at each bar line), the downbeat's chord and each stroke's are its
-/// choice for the stroke's step when the stroke is committed, and when what has been heard calls
-/// for another chord than the one sounding (past the chooser's hysteresis) a corrective stroke is
-/// added on the next sixteenth that the lead still allows (at most kMaxCorrections a bar, none on
-/// its last sixteenth). It also remembers the session's bars (BarMemory): when the bar just played
-/// is like one played before, the chooser expects the bar that followed it then. A downbeat note
-/// that has sounded when the downbeat stroke is committed is heard with it; with a downbeat
-/// window the downbeat stroke waits up to that long for the human's
-/// downbeat note, and its chord then fits it. A bar whose previous bar was silent rests;
-/// a silence longer than phrase_end_bars ends the phrase (everything is released) and the next
-/// note-on starts a new one.
+/// bar 1, or `pickup_beats` before it (a partial bar 0, no chord for bar 1 either), or, with the
+/// automatic pickup, where the first bars' long notes put the bar lines; the tempo starts at the
+/// prior and follows the human (TempoTracker). As each sixteenth step of a bar ends, its token is
+/// fed to the chord models (both, so either may be chosen at any time); the next bar's chord is
+/// decided at the bar line (DecisionMode::at_bar_line: the cue goes out then and the chord `lead`
+/// later) or `lead` before it from the bar so far, the unheard steps holding what sounds
+/// (DecisionMode::anticipate: cue `lead` early, chord on the bar line). The bar gets CK strokes,
+/// each placed at its step of the tracked beat, committed `lead` before it sounds, and released
+/// `release_gap` before the next. With Harmony::listen a ChordChooser hears every sixteenth of the
+/// phrase (an HMM forward filter over the chords, the model's probabilities weighing in at each bar
+/// line), the downbeat's chord and each stroke's are its choice for the stroke's step when the
+/// stroke is committed, and when what has been heard calls for another chord than the one sounding
+/// (past the chooser's hysteresis) a corrective stroke is added on the next sixteenth that the lead
+/// still allows (at most kMaxCorrections a bar, none on its last sixteenth). It also remembers the
+/// session's bars (BarMemory): when the bar just played is like one played before, the chooser
+/// expects the bar that followed it then. A downbeat note that has sounded when the downbeat stroke
+/// is committed is heard with it; with a downbeat window the downbeat stroke waits up to that long
+/// for the human's downbeat note, and its chord then fits it. A bar whose previous bar was silent
+/// rests; a silence longer than phrase_end_bars ends the phrase (everything is released) and the
+/// next note-on starts a new one.
 ///
 /// Real time: the constructor allocates everything; process(), set_settings() and panic() do not
 /// allocate, lock or throw.
@@ -120,6 +121,8 @@ public:
     /// Frames processed so far (the start of the next period).
     [[nodiscard]] std::int64_t now() const noexcept { return now_; }
     [[nodiscard]] const TempoTracker& tracker() const noexcept { return tracker_; }
+    /// The pickup (beats) the automatic setting found in the phrase, 0 when none.
+    [[nodiscard]] double detected_pickup() const noexcept { return detected_pickup_; }
     [[nodiscard]] double sample_rate() const noexcept { return sample_rate_; }
 
     /// How the listening chooser weighs the model and what it hears (Harmony::listen). It starts
@@ -154,6 +157,9 @@ private:
 
     void handle(const midi::MidiEvent& event, std::int64_t frame) noexcept;
     void start_phrase(double time) noexcept;
+    /// Automatic pickup: moves the bar clock when the first bars' long notes clearly fall on
+    /// other beats than its bar lines.
+    void detect_pickup(double now) noexcept;
     void end_phrase(std::int64_t frame) noexcept;
     /// Runs every step boundary, decision and stroke commit due at or before `frame`, in order.
     void advance_to(std::int64_t frame) noexcept;
@@ -197,11 +203,15 @@ private:
     // The phrase.
     bool running_ = false;
     int phrase_bpb_ = 4;
-    std::int64_t cursor_ = 0;    ///< the frame being processed
-    double last_activity_ = 0.0; ///< last onset or release, s
-    double last_onset_ = 0.0;    ///< s
-    int bar_ = 0;                ///< the human's bar being tokenized, 1-based
-    int steps_done_ = 0;         ///< tokens of bar_ pushed to the models
+    std::int64_t cursor_ = 0;      ///< the frame being processed
+    double last_activity_ = 0.0;   ///< last onset or release, s
+    double last_onset_ = 0.0;      ///< s
+    int bar_ = 0;                  ///< the human's bar being tokenized, 1-based (0: a pickup)
+    int first_bar_ = 1;            ///< the phrase's first bar: 0 with a pickup set, else 1
+    double phrase_start_ = 0.0;    ///< the phrase's first onset, s
+    bool pickup_pending_ = false;  ///< the automatic pickup is still to be looked for
+    double detected_pickup_ = 0.0; ///< beats the automatic pickup moved the bar clock by
+    int steps_done_ = 0;           ///< tokens of bar_ pushed to the models
     music::BarTokens pushed_{};
     bool decided_ = false;                      ///< the decision for bar_ + 1 is made
     double decided_at_ = 0.0;                   ///< when it was made, s

@@ -19,6 +19,12 @@ void check(const HumanizeOptions& o) {
         throw std::invalid_argument("humanize: the jitter must not be negative");
     if (!(o.bpm > 0.0) || !std::isfinite(o.bpm) || o.beats_per_bar < 1)
         throw std::invalid_argument("humanize: the tempo and meter must be positive");
+    if (!(o.rubato >= 0.0 && o.rubato < 0.5) || !(o.rubato_period_bars > 0.0))
+        throw std::invalid_argument(
+            "humanize: the rubato must be in [0, 0.5), its period positive");
+    if (!(o.fermata_hold >= 1.0) || !std::isfinite(o.fermata_hold) ||
+        !std::isfinite(o.fermata_at_bar))
+        throw std::invalid_argument("humanize: a fermata holds its note at least as written");
     if (!(o.drift_period_bars > 0.0))
         throw std::invalid_argument("humanize: the drift period must be positive");
 }
@@ -26,6 +32,7 @@ void check(const HumanizeOptions& o) {
 double rate(double s, const HumanizeOptions& o) {
     const double bar = o.beats_per_bar * 60.0 / o.bpm;
     double r = 1.0 + o.drift * std::sin(2.0 * std::numbers::pi * s / (o.drift_period_bars * bar));
+    r *= 1.0 + o.rubato * std::sin(2.0 * std::numbers::pi * s / (o.rubato_period_bars * bar));
     if (o.accelerate_at_bar >= 1.0 && s >= (o.accelerate_at_bar - 1.0) * bar)
         r *= 1.0 + o.accelerate_by;
     return r;
@@ -54,14 +61,30 @@ std::vector<midi::Note> humanize(const std::vector<midi::Note>& notes,
     double first = notes.front().on;
     for (const auto& n : notes)
         first = std::min(first, n.on);
+    // The fermata's note: the first to start at or after its score position.
+    const double bar = options.beats_per_bar * 60.0 / options.bpm;
+    const double fermata_at = (options.fermata_at_bar - 1.0) * bar - 1e-6;
+    const midi::Note* fermata = nullptr;
+    if (options.fermata_at_bar >= 1.0 && options.fermata_hold > 1.0)
+        for (const auto& n : notes)
+            if (n.on - first >= fermata_at && (fermata == nullptr || n.on < fermata->on))
+                fermata = &n;
+    const double extra = fermata == nullptr ? 0.0
+                                            : (options.fermata_hold - 1.0) *
+                                                  (performed_time(fermata->off - first, options) -
+                                                   performed_time(fermata->on - first, options));
     std::mt19937 rng(options.seed);
     std::normal_distribution<double> jitter(0.0, options.jitter);
     std::vector<midi::Note> out;
     out.reserve(notes.size());
     for (const auto& n : notes) {
         midi::Note h = n;
-        const double on = first + performed_time(n.on - first, options);
-        const double off = first + performed_time(n.off - first, options);
+        const bool later = fermata != nullptr && n.on > fermata->on;
+        const double delay = later ? extra : 0.0;
+        const double on = first + performed_time(n.on - first, options) + delay;
+        const double off =
+            first + performed_time(n.off - first, options) + delay +
+            (&n == fermata || (!later && fermata != nullptr && n.off > fermata->on) ? extra : 0.0);
         const double shift = options.jitter > 0.0 && n.on > first ? jitter(rng) : 0.0;
         h.on = std::max(first, on + shift);
         h.off = std::max(h.on + 0.001, off + shift);

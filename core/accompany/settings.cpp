@@ -28,7 +28,7 @@ Settings sanitized(const Settings& s) noexcept {
     Settings out = s;
     out.tempo_bpm = finite_in(s.tempo_bpm, d.tempo_bpm, 30.0, 300.0);
     out.beats_per_bar = std::clamp(s.beats_per_bar, 1, 12);
-    out.lead = finite_in(s.lead, d.lead, 0.0, 1.0);
+    out.lead = finite_in(s.lead, d.lead, 0.0, 2.0);
     if (s.decision != DecisionMode::at_bar_line && s.decision != DecisionMode::anticipate)
         out.decision = d.decision;
     if (s.key && (s.key->tonic < 0 || s.key->tonic > 11))
@@ -45,6 +45,13 @@ Settings sanitized(const Settings& s) noexcept {
     if (s.harmony != Harmony::bar && s.harmony != Harmony::listen)
         out.harmony = d.harmony;
     out.downbeat_window = finite_in(s.downbeat_window, d.downbeat_window, 0.0, 0.04);
+    if (!std::isfinite(s.pickup_beats))
+        out.pickup_beats = d.pickup_beats;
+    else if (s.pickup_beats < 0.0)
+        out.pickup_beats = -1.0;
+    else
+        out.pickup_beats =
+            std::round(2.0 * std::min(s.pickup_beats, out.beats_per_bar - 0.5)) / 2.0;
     return out;
 }
 

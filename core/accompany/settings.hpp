@@ -27,7 +27,7 @@ enum class Harmony {
 struct Settings {
     double tempo_bpm = 90.0; ///< tempo prior for a new phrase, 30..300
     int beats_per_bar = 4;   ///< meter numerator, 1..12 (16 tokens per bar whatever it is)
-    double lead = 0.0;       ///< s the cue precedes the chord, 0..1 (the robot's stroke latency)
+    double lead = 0.0;       ///< s the cue precedes the chord, 0..2 (the robot's required lead)
     DecisionMode decision = DecisionMode::at_bar_line;
     std::optional<music::Key> key = music::Key{}; ///< the melody's key; none: estimated as played
     ModelChoice model = ModelChoice::lstm;
@@ -42,12 +42,18 @@ struct Settings {
     /// s the downbeat stroke may wait for the human's downbeat note before its chord is chosen,
     /// 0..0.04 (listen only): the chord then fits that note, and sounds up to this much late.
     double downbeat_window = 0.0;
+    /// Beats the first note-on of a phrase comes before bar 1's downbeat (a pickup, anacrusis),
+    /// 0..beats_per_bar - 0.5 in half beats; the pickup is a partial bar 0 and bar 2 still has
+    /// the first chord. Negative: automatic, found from the first two bars' long notes (see
+    /// docs/accompanist.md), 0 when they do not say clearly.
+    double pickup_beats = 0.0;
 
     friend bool operator==(const Settings&, const Settings&) = default;
 };
 
 /// `s` with every value in its range: NaN or infinite values take the default, numbers are
-/// clamped, `strokes` other than 0, 1, 2, 4 becomes the nearest of those.
+/// clamped, `strokes` other than 0, 1, 2, 4 becomes the nearest of those, a negative pickup
+/// becomes -1 (automatic) and another is rounded to half beats.
 Settings sanitized(const Settings& s) noexcept;
 
 /// Key setting as one integer, as the plugin's control port carries it: -1 automatic, 0..11 the

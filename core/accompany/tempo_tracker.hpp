@@ -1,21 +1,37 @@
 #pragma once
 
+#include <array>
+#include <cstddef>
+
 namespace duet::accompany {
 
 /// Tuning of the beat tracker. Times in seconds; "per beat" means per beat of score time
-/// elapsed between two onsets.
+/// elapsed between two onsets. Costs are in squared standard deviations of onset noise, the unit
+/// of a fit's residuals, so they can be weighed against them.
 struct TempoTrackerTuning {
     double onset_noise = 0.02;       ///< sd of a human onset around its intended time
     double phase_drift = 0.005;      ///< sd added to the beat's phase per beat elapsed
-    double period_drift = 0.08;      ///< sd of the relative change of the beat period per beat
+    double period_drift = 0.04;      ///< sd of the relative change of the beat period per beat
     double prior_uncertainty = 0.15; ///< sd of the prior tempo, relative to the prior
     double downbeat_window = 0.45;   ///< how close (beats) an onset must be to a bar line, ...
     double strong_beat_window = 0.3; ///< ... to the middle beat of an even meter, ...
     double beat_window = 0.2;        ///< ... to another beat ...
     double half_beat_window = 0.12;  ///< ... or to a half beat to be placed there
-    double tempo_range = 1.5;        ///< the tempo stays within prior / range .. prior * range
+    double tempo_range = 2.0;        ///< the tempo stays within prior / range .. prior * range
     double min_bpm = 30.0;           ///< the estimate is kept within these bounds
     double max_bpm = 300.0;
+    // Recovery from a sudden change of tempo (the re-fit from the last trusted onset).
+    double miss_sd = 3.0;           ///< a placed onset this many sd off its prediction is a miss
+    double change_range = 1.6;      ///< periods tried: current / range .. current * range, ...
+    int hypotheses = 61;            ///< ... this many, evenly spaced in log period
+    double half_beat_cost = 3.0;    ///< cost of placing an onset on a half beat (a sixth of it
+                                    ///< when it is an eighth after an onset) ...
+    double empty_beat_cost = 1.0;   ///< ... per beat it leaves without an onset between two
+    double unexplained_cost = 9.0;  ///< cost of an onset skipped (by a hypothesis or the filter)
+    double tempo_change_cost = 8.0; ///< cost per squared log ratio of the new period to the old
+    double switch_margin = 3.0;     ///< a hypothesis must beat the filter's own cost by this much
+    // Fermata: a note held much longer than the one before it, across a bar line.
+    double hold_ratio = 1.75; ///< gap / previous inter-onset interval that makes a held note
 };
 
 /// Follows the human's beat from note onsets alone (no score), with a two-state Kalman filter on
@@ -30,34 +46,79 @@ struct TempoTrackerTuning {
 /// weight (beat, the middle of an even bar, the bar line) because timing errors add up over long
 /// notes and melodies land on strong beats after them: after a whole note whose tempo was misjudged
 /// by 20 % the next onset is still taken for the bar line it is, not for the beat beside it. The
-/// tempo is kept within a range around the prior (the musician set it), so a misplaced onset cannot
-/// make it run away. The onset's timing error then corrects both the phase a and the period T,
-/// weighted by their current uncertainties, and the reference moves to the onset's position.
-/// Uncertainty grows with the beats elapsed between onsets (phase_drift, period_drift), so after a
-/// pause the tracker trusts the next onsets more, and a sudden change of tempo is followed within a
-/// few onsets.
+/// onset's timing error then corrects both the phase a and the period T, weighted by their current
+/// uncertainties, and the reference moves to the onset's position. Uncertainty grows with the
+/// beats elapsed between onsets (phase_drift, period_drift), so after a pause the tracker trusts
+/// the next onsets more.
+///
+/// A filter with a constant-tempo model follows drift and rubato, but not a sudden change of
+/// 30 %: after a slow-down from 110 to 80 BPM the next onsets fall between the predicted grid
+/// positions (skipped) or on the wrong ones (a quarter note 1.375 beats on looks like a dotted
+/// rhythm), and the filter, fed nothing or the wrong positions, never catches up. So the tracker
+/// also keeps its last kHistory onsets, and when the newest one misses (skipped, or placed more
+/// than miss_sd off its prediction) and so did another of the last four, it tests hypotheses:
+/// from the last onset it trusts (placed and not a miss, before the misses: the anchor, whose
+/// score position stays), for each of `hypotheses` periods between current / change_range and
+/// current · change_range, the onsets since are placed on the nearest half beats, a straight
+/// line (phase and period) is fitted to them by least squares, and the hypothesis costs its
+/// squared residuals (in onset-noise sds) plus the metrical prior's costs (half_beat_cost per
+/// onset on a half beat, a sixth of that for an eighth after an onset, empty_beat_cost per beat
+/// left without an onset), unexplained_cost per onset it cannot place, and tempo_change_cost ·
+/// ln²(new / old period). A half beat with no onset half a beat before also counts as a miss; a
+/// fast note skipped (under 0.3 beat after the one before: sixteenths, ornaments) does not, and a
+/// hypothesis may leave no more onsets unexplained than those (or one).
+/// When the best hypothesis beats what the filter made of the same onsets (its squared
+/// normalized innovations plus the same metrical costs, unexplained_cost for each one it
+/// skipped) by switch_margin, the state
+/// becomes the fit: phase and period and their covariance from the least squares. Counting beats
+/// from the anchor keeps the bar: the chords come back on the human's downbeats, not on a beat
+/// beside them. The half-beat cost is what tells a quarter note at 77 BPM from a dotted rhythm at
+/// 110 (1.43 beats of 110 is nearly 1.5), the empty-beat cost what tells it from half notes at
+/// 154, and the tempo-change cost keeps the tempo where nothing tells.
+///
+/// A fermata (a note held much longer than written, then the tempo resumes) cannot be told from
+/// a long note by timing alone. One place is clear: a note from a beat held across a bar line,
+/// at least hold_ratio times as long as the note before it, with the next onset not on a bar line
+/// by the prediction: the next onset is taken for that bar line (the held note's end) and only
+/// the phase is reset; the period, which the hold says nothing about, stays. A hold elsewhere in
+/// the bar is taken as the long note it looks like.
+///
+/// The tempo is kept within tempo_range around the prior (the musician set it), so a misplaced
+/// onset cannot make it run away, and within min_bpm..max_bpm.
 ///
 /// Why this model: a Kalman filter on phase and period is the standard score-free tempo model of
 /// interactive accompaniment (the ACCompanion uses it besides adaptation-anticipation models); it
 /// corrects phase and tempo together with gains that follow from stated noise levels instead of
 /// hand-tuned constants, stays stable when onsets are sparse, and costs a few multiplications per
-/// onset with no allocation. The paper's per-bar re-synchronisation is the special case that only
-/// corrects the phase at downbeats; it cannot follow a drifting tempo within a bar.
+/// onset. The hypothesis test is the multi-hypothesis step of beat trackers (several tempo and
+/// phase hypotheses, scored on the recent onsets), run only when the one hypothesis the filter
+/// keeps stops explaining them: a few thousand multiplications, rarely. The paper's per-bar
+/// re-synchronisation is the special case that only corrects the phase at downbeats; it cannot
+/// follow a drifting tempo within a bar.
 ///
-/// Everything is noexcept and allocation-free; the object is a few doubles.
+/// Everything is noexcept and allocation-free (fixed arrays); the object is a few hundred bytes.
 class TempoTracker {
 public:
+    /// Onsets remembered for the hypothesis test.
+    static constexpr std::size_t kHistory = 8;
+
     TempoTracker() noexcept = default;
     explicit TempoTracker(const TempoTrackerTuning& tuning) noexcept;
 
-    /// Starts tracking: the onset at `time` is score position 0 (beat 1 of bar 1), the tempo is
-    /// `prior_bpm` (clamped to the tuning's bounds), `beats_per_bar` beats to the bar.
-    void start(double time, double prior_bpm, int beats_per_bar = 4) noexcept;
+    /// Starts tracking: the onset at `time` is score position `position` (0: beat 1 of bar 1; a
+    /// pickup of p beats: -p), the tempo is `prior_bpm` (clamped to the tuning's bounds),
+    /// `beats_per_bar` beats to the bar.
+    void start(double time, double prior_bpm, int beats_per_bar = 4,
+               double position = 0.0) noexcept;
 
     /// Takes one onset (its time in seconds, not before the previous one by much). Returns the
-    /// score position (beats) it was placed on, or a negative value when it was skipped (before
-    /// start(), ambiguous, not finite, or earlier than the reference position).
+    /// score position (beats) it was placed on, or NaN when it was skipped (before start(),
+    /// ambiguous, not finite, or earlier than the reference position).
     double observe(double time) noexcept;
+
+    /// Renumbers the score: every position moves by `beats` (the bar lines stay at multiples of
+    /// the meter, so the bar clock moves by -beats). For a pickup found after the fact.
+    void shift(double beats) noexcept;
 
     /// The predicted time of score position `beats`.
     [[nodiscard]] double time_of(double beats) const noexcept;
@@ -70,12 +131,43 @@ public:
     /// Onsets used and skipped since start().
     [[nodiscard]] int onsets_used() const noexcept { return used_; }
     [[nodiscard]] int onsets_skipped() const noexcept { return skipped_; }
+    /// Times a hypothesis replaced the filter's state, and holds taken for fermatas, since start().
+    [[nodiscard]] int recoveries() const noexcept { return recoveries_; }
+    [[nodiscard]] int holds() const noexcept { return holds_; }
     /// The standard deviation of the predicted time of the reference position, s.
     [[nodiscard]] double phase_sd() const noexcept;
 
 private:
+    struct Onset {
+        double time = 0.0;
+        double position = 0.0; ///< NaN: skipped
+        double cost = 0.0;     ///< what the filter made of it: z², or unexplained_cost
+        bool miss = false;
+    };
+    struct Fit {
+        double cost = 0.0;
+        int unexplained = 0; ///< onsets it could not place
+        double time = 0.0;   ///< fitted time of `position`
+        double position = 0.0;
+        double period = 0.0;
+        double p_aa = 0.0, p_at = 0.0, p_tt = 0.0;
+        std::array<double, kHistory> positions{}; ///< of the window's onsets (NaN: unexplained)
+    };
+
     /// How far (beats) an onset may lie from `position` to be placed on it.
     [[nodiscard]] double window(double position) const noexcept;
+    [[nodiscard]] bool bar_line(double position) const noexcept;
+    /// The bar line a fermata's next onset at `raw` is taken for, or NaN.
+    [[nodiscard]] double held_bar_line(double time, double raw, double normal) const noexcept;
+    /// The metrical prior's cost of an onset at `position`, `after` beats after the one before.
+    [[nodiscard]] double placement_cost(double position, double after) const noexcept;
+    void remember(const Onset& onset) noexcept;
+    [[nodiscard]] const Onset& recent(std::size_t age) const noexcept; ///< 0: the newest
+    [[nodiscard]] Onset& recent(std::size_t age) noexcept;
+    /// The hypothesis test after a miss; true when it replaced the state.
+    bool recover() noexcept;
+    /// Hypothesis `period` for the onsets of ages anchor-1 .. 0 from the onset of age `anchor`.
+    [[nodiscard]] bool fit(std::size_t anchor, double period, Fit& out) const noexcept;
 
     TempoTrackerTuning tuning_{};
     bool started_ = false;
@@ -86,7 +178,9 @@ private:
     int beats_per_bar_ = 4;
     // Covariance of (a, T).
     double p_aa_ = 0.0, p_at_ = 0.0, p_tt_ = 0.0;
-    int used_ = 0, skipped_ = 0;
+    int used_ = 0, skipped_ = 0, recoveries_ = 0, holds_ = 0;
+    std::array<Onset, kHistory> history_{};
+    std::size_t next_ = 0, count_ = 0;
 };
 
 } // namespace duet::accompany

@@ -2,6 +2,7 @@
 
 #include "accompanist_uris.hpp"
 #include "common/midi_input.hpp"
+#include "midi/cue_lead.hpp"
 
 #include <exception>
 #include <span>
@@ -112,7 +113,11 @@ void Accompanist::run(std::uint32_t frames) noexcept {
     input_dropped_ += input.dropped;
     engine_.process(frames, std::span<const midi::MidiEvent>(input_.data(), input.count));
     chords_out_.write(static_cast<LV2_Atom_Sequence*>(ports_[port_chords_out]), engine_.chords());
-    cue_out_.write(static_cast<LV2_Atom_Sequence*>(ports_[port_cue_out]), engine_.cues());
+    // Each chord on cue_out carries its lead, so the robot strikes when this engine meant.
+    const std::size_t cues =
+        midi::cue_lead::stamp(engine_.cues(), applied_.lead, stamped_cues_, cues_dropped_);
+    cue_out_.write(static_cast<LV2_Atom_Sequence*>(ports_[port_cue_out]),
+                   std::span<const midi::MidiEvent>(stamped_cues_.data(), cues));
     write_outputs();
 }
 

@@ -60,4 +60,10 @@ ReadResult read_notes(const LV2_Atom_Sequence* sequence, LV2_URID sequence_type,
                       LV2_URID midi_event, std::uint32_t frames,
                       std::span<midi::MidiEvent> out) noexcept;
 
+/// As read_notes, with the control changes (status 0xBn) too: a cue stream's lead
+/// (midi::cue_lead) travels in controllers.
+ReadResult read_notes_and_controllers(const LV2_Atom_Sequence* sequence, LV2_URID sequence_type,
+                                      LV2_URID midi_event, std::uint32_t frames,
+                                      std::span<midi::MidiEvent> out) noexcept;
+
 } // namespace duet::plugins

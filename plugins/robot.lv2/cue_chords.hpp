@@ -25,6 +25,10 @@ public:
     /// A note-on at `frame` (frames in order within a period); when it begins a new frame, the
     /// previous frame's group.
     std::optional<CueGroup> note_on(std::uint32_t frame, int note) noexcept;
+    /// Whether a note-on at `frame` begins a new group.
+    [[nodiscard]] bool begins_group(std::uint32_t frame) const noexcept {
+        return !open_ || frame != frame_;
+    }
     /// Ends the period: the group in progress, if any.
     std::optional<CueGroup> finish() noexcept;
 

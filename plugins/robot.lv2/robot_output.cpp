@@ -141,6 +141,7 @@ void RobotOutput::apply_controls() noexcept {
 void RobotOutput::run(std::uint32_t frames) noexcept {
     const double period_start = driver_->now();
     apply_controls();
+    key_latency_ = mode_ == modes::robot ? 0.0 : static_cast<double>(frames) / sample_rate_;
     read_cues(frames, period_start);
     write_keys(frames, period_start);
     write_outputs();
@@ -163,29 +164,45 @@ void RobotOutput::read_cues(std::uint32_t frames, double period_start) noexcept 
             if (object->body.otype == patch_set_)
                 patch(*object);
         });
-    const ReadResult notes = read_notes(sequence, atom_sequence_, midi_event_, frames, cue_notes_);
+    const ReadResult notes =
+        read_notes_and_controllers(sequence, atom_sequence_, midi_event_, frames, cue_notes_);
     for (std::size_t i = 0; i < notes.count; ++i) {
         const midi::MidiEvent& e = cue_notes_[i];
+        if (stream_lead_.read(e))
+            continue;
         const bool note_on = (e.bytes[0] & 0xF0) == 0x90 && e.bytes[2] > 0;
         if (!note_on)
             continue;
+        // A group is known complete only at the next frame's note-on, after that frame's lead
+        // has been read: the group goes with the lead that was in force when it began.
+        const bool begins = chords_.begins_group(e.frame);
         if (const auto group = chords_.note_on(e.frame, e.bytes[1]))
-            cue(*group, period_start);
+            cue(*group, period_start, group_lead_);
+        if (begins)
+            group_lead_ = cue_lead();
     }
     if (const auto group = chords_.finish())
-        cue(*group, period_start);
+        cue(*group, period_start, group_lead_);
 }
 
-void RobotOutput::cue(const CueGroup& group, double period_start) noexcept {
+double RobotOutput::cue_lead() const noexcept {
+    if (const std::optional<double> carried = stream_lead_.lead())
+        return *carried;
+    return std::max(0.0, static_cast<double>(control(port_cue_lead, 1.0f)));
+}
+
+void RobotOutput::cue(const CueGroup& group, double period_start, double lead) noexcept {
     if (!group.chord) {
         ++unplayable_;
         return;
     }
-    const double lead = std::max(0.0, static_cast<double>(control(port_cue_lead, 1.0f)));
     const double arrival = period_start + static_cast<double>(group.frame) / sample_rate_;
-    if (lead < driver_->status().required_lead)
+    // What sounds of a simulated or emulated hand is keys_out, a period after the strike: the
+    // hand strikes that much earlier, so that its keys sound when the cue said.
+    const double strike = arrival + lead - key_latency_;
+    if (strike - arrival < driver_->status().required_lead)
         ++late_;
-    driver_->post_cue({*group.chord, arrival + lead});
+    driver_->post_cue({*group.chord, strike});
 }
 
 void RobotOutput::patch(const LV2_Atom_Object& object) noexcept {
@@ -249,7 +266,7 @@ void RobotOutput::set_output(PortIndex port, float value) noexcept {
 void RobotOutput::write_outputs() noexcept {
     const arm::ArmStatus s = driver_->status();
     set_output(port_status, static_cast<float>(static_cast<int>(s.state)));
-    set_output(port_lead, static_cast<float>(s.required_lead));
+    set_output(port_lead, static_cast<float>(s.required_lead + key_latency_));
     for (std::uint32_t j = 0; j < 6; ++j)
         set_output(static_cast<PortIndex>(port_joint_1 + j), static_cast<float>(s.q[j]));
     set_output(port_cues, static_cast<float>(s.cues));

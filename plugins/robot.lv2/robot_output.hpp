@@ -3,6 +3,7 @@
 #include "arm/arm_driver.hpp"
 #include "common/midi_output.hpp"
 #include "cue_chords.hpp"
+#include "midi/cue_lead.hpp"
 #include "midi/midi_event.hpp"
 #include "ports.hpp"
 #include "robot/keyboard_geometry.hpp"
@@ -26,8 +27,12 @@ namespace duet::plugins::robot {
 /// hand strikes come back on `keys_out`.
 ///
 /// Times: a cue at frame f of a period that run() began at driver time t sounds at
-/// t + f / rate + cue_lead; a key the hand struck at driver time k goes out at the frame
-/// (k − t + period) · rate of the next period, clamped into it (one period late, spacing kept).
+/// t + f / rate + the cue's lead: the one the cue stream carries (the accompanist stamps each
+/// chord with its lead, midi::cue_lead), or the cue_lead control for a stream without one; a key
+/// the hand struck at driver time k goes out at the frame (k − t + period) · rate of the next
+/// period, clamped into it (one period late, spacing kept). In simulation and emulator modes
+/// keys_out is what sounds, so the hand strikes a period early (the lead output includes that
+/// period): the keys sound when the cue said.
 ///
 /// Threads: the constructor loads the arm, measures its strokes and starts the control thread;
 /// run() only reads and writes lock-free rings and atomics, never allocating, locking or
@@ -55,7 +60,10 @@ private:
     float control(PortIndex port, float fallback) const noexcept;
     void apply_controls() noexcept;
     void read_cues(std::uint32_t frames, double period_start) noexcept;
-    void cue(const CueGroup& group, double period_start) noexcept;
+    void cue(const CueGroup& group, double period_start, double lead) noexcept;
+    /// The lead of the cues arriving now: the one the cue stream carries (midi::cue_lead), or
+    /// the cue_lead control for a stream that carries none.
+    double cue_lead() const noexcept;
     void patch(const LV2_Atom_Object& object) noexcept;
     void write_keys(std::uint32_t frames, double period_start) noexcept;
     void write_outputs() noexcept;
@@ -78,6 +86,8 @@ private:
     duet::robot::KeyboardCalibration calibration_; ///< the driver's; changed by restore() only
     std::unique_ptr<arm::ArmDriver> driver_;
     CueChords chords_;
+    midi::cue_lead::Reader stream_lead_;
+    double group_lead_ = 0.0; ///< the lead of the group in progress
     std::array<midi::MidiEvent, 128> cue_notes_{};
     std::array<midi::MidiEvent, 256> keys_{};
     MidiOutput keys_out_;
@@ -90,6 +100,9 @@ private:
     double last_period_start_ = -1.0;
     std::uint64_t unplayable_ = 0; ///< cue groups that were no triad of C
     std::uint64_t late_ = 0;       ///< cues that came with less than the required lead
+    /// s from a simulated or emulated hand's strike to its key on keys_out (one period); 0 in
+    /// robot mode, where the piano sounds the strike itself. Part of the lead output.
+    double key_latency_ = 0.0;
 };
 
 } // namespace duet::plugins::robot

@@ -97,13 +97,16 @@ TEST_F(Headless, TheLoopPlaysTheMelodyAgainAndEndsWithAWholePlayback) {
     ASSERT_EQ(recorded.tracks.size(), 2u);
     ASSERT_EQ(recorded.tracks[0].notes.size(), 2 * notes.size());
     // The second playback is the first one again, a bar (2 s) after the first one's last note-off
-    // (3.95 s), within the run's polling (50 ms) and a period.
+    // (written at 3.95 s; the demo's player drifts and jitters, so as it was played), within the
+    // run's polling (50 ms) and a period.
+    const auto& played = recorded.tracks[0].notes;
     for (std::size_t i = 0; i < notes.size(); ++i)
-        ASSERT_EQ(recorded.tracks[0].notes[notes.size() + i].pitch,
-                  recorded.tracks[0].notes[i].pitch);
-    const double gap = recorded.tracks[0].notes[notes.size()].on - recorded.tracks[0].notes[0].on;
-    EXPECT_GT(gap, 3.95 + 2.0 - 0.01);
-    EXPECT_LT(gap, 3.95 + 2.0 + 0.25);
+        ASSERT_EQ(played[notes.size() + i].pitch, played[i].pitch);
+    const double end = played[notes.size() - 1].off - played[0].on;
+    EXPECT_NEAR(end, 3.95, 0.2);
+    const double gap = played[notes.size()].on - played[0].on;
+    EXPECT_GT(gap, end + 2.0 - 0.01);
+    EXPECT_LT(gap, end + 2.0 + 0.25);
     EXPECT_FALSE(recorded.tracks[1].notes.empty());
     EXPECT_EQ(leftovers(), std::set<std::string>{});
 }

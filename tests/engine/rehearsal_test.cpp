@@ -13,8 +13,16 @@
 #include <chrono>
 #include <filesystem>
 #include <memory>
+#include <ostream>
 
 #include <unistd.h>
+
+namespace duet::engine {
+// Connections as "source -> destination" in failure messages.
+void PrintTo(const Connection& c, std::ostream* out) {
+    *out << c.source << " -> " << c.destination;
+}
+} // namespace duet::engine
 
 namespace duet::engine::test {
 namespace {
@@ -42,12 +50,14 @@ TEST_F(RehearsalTest, OpensTheDemoWithItsClientsAndDefaultConnections) {
                                                   "Duet Synth" + suffix, "Duet Player" + suffix}));
     const std::string acc = "Duet Accompanist" + suffix + ":";
     const std::string player = "Duet Player" + suffix + ":midi_out";
+    // The arm is active in simulation: its keys are what sounds and what is measured, and the
+    // chords go to neither (never doubled).
     const std::vector<Connection> expected = {
-        {acc + "chords_out", "Duet Meter" + suffix + ":partner_in"},
-        {acc + "chords_out", "Duet Synth" + suffix + ":midi_in"},
         {acc + "cue_out", "Duet Robot" + suffix + ":cue_in"},
         {player, acc + "melody_in"},
         {player, "Duet Meter" + suffix + ":human_in"},
+        {"Duet Robot" + suffix + ":keys_out", "Duet Meter" + suffix + ":partner_in"},
+        {"Duet Robot" + suffix + ":keys_out", "Duet Synth" + suffix + ":midi_in"},
         {"Duet Synth" + suffix + ":out_L", "system:playback_1"},
         {"Duet Synth" + suffix + ":out_R", "system:playback_2"}};
     EXPECT_TRUE(eventually([&] { return rehearsal.connections() == expected; }));
@@ -104,7 +114,7 @@ TEST_F(RehearsalTest, ASessionCapturedSavedAndLoadedCapturesTheSame) {
     ASSERT_NE(at, std::string::npos) << robot_state;
     robot_state.replace(at, 11, "\"10.1.2.3\"");
     captured.connections.push_back(
-        {"Duet Robot" + suffix + ":keys_out", "Duet Synth" + suffix + ":midi_in"});
+        {"Duet Player" + suffix + ":midi_out", "Duet Synth" + suffix + ":midi_in"});
     std::sort(captured.connections.begin(), captured.connections.end());
 
     Session again;

@@ -103,7 +103,7 @@ TEST_F(HostedAccompanist, PlaysAChordAtEachBarLineAfterTheFirst) {
     const std::vector<Event> expected = take::chords(0);
     ASSERT_EQ(expected.size(), 18u);
     EXPECT_EQ(played.chords, expected);
-    EXPECT_EQ(played.cues, take::shifted(expected, -lead));
+    EXPECT_EQ(played.cues, take::with_lead(take::shifted(expected, -lead), 100));
     EXPECT_EQ(chords.overflowed() + cues.overflowed(), 0u);
     EXPECT_EQ(accompanist.midi_dropped(), 0u);
     EXPECT_EQ(accompanist.non_midi_output_events(), 0u);

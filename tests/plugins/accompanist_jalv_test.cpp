@@ -108,7 +108,8 @@ protected:
 // anticipated. Expected, with frames relative to the melody's first note-on:
 //   chords_out: C3 E3 G3 at 96000 and 192000, G3 B3 D4 at 288000, each released 960 frames
 //     before the next bar line: 18 events, exactly take::chords(0);
-//   cue_out: the same 18 events, each 4800 frames earlier.
+//   cue_out: the same 18 events, each 4800 frames earlier, each chord after its lead (100 ms as
+//     controllers 16 and 48).
 // No period of latency is allowed for: JACK 2 runs a cycle's clients in the order of their
 // connections (player, then jalv, then the recorders), each reading what the one before it wrote
 // in the same cycle, and jalv runs the plugin once per cycle over the whole period, keeping every
@@ -155,7 +156,7 @@ TEST_F(AccompanistUnderJalv, PlaysTheChordsOfAMelodyFedThroughJack) {
     const std::vector<Event> expected = take::chords(0);
     ASSERT_EQ(expected.size(), 18u);
     EXPECT_EQ(relative(chord_events, start), expected);
-    EXPECT_EQ(relative(cue_events, start), take::shifted(expected, -lead));
+    EXPECT_EQ(relative(cue_events, start), take::with_lead(take::shifted(expected, -lead), 100));
 
     EXPECT_EQ(jalv.stop(), "exited with status 0");
 }

@@ -190,7 +190,7 @@ TEST(AccompanistBundle, ControlDefaultsAndRangesAreTheEngineSettings) {
     const Expected expected[] = {
         {symbols::tempo, 30, 300, d.tempo_bpm},
         {symbols::beats_per_bar, 1, 12, double(d.beats_per_bar)},
-        {symbols::lead, 0, 1, d.lead},
+        {symbols::lead, 0, 2, d.lead},
         {symbols::anticipate, 0, 1, d.decision == accompany::DecisionMode::anticipate ? 1.0 : 0.0},
         {symbols::key, -1, 23, double(accompany::key_code(d.key))},
         {symbols::model, 0, 1, d.model == accompany::ModelChoice::lstm ? 0.0 : 1.0},
@@ -215,7 +215,7 @@ TEST(AccompanistBundle, ControlDefaultsAndRangesAreTheEngineSettings) {
     accompany::Settings beyond;
     beyond.tempo_bpm = 1000;
     beyond.beats_per_bar = 13;
-    beyond.lead = 2;
+    beyond.lead = 3;
     beyond.octave = 8;
     beyond.velocity = 128;
     beyond.channel = 16;
@@ -226,7 +226,7 @@ TEST(AccompanistBundle, ControlDefaultsAndRangesAreTheEngineSettings) {
     const accompany::Settings clamped = accompany::sanitized(beyond);
     EXPECT_EQ(clamped.tempo_bpm, 300.0);
     EXPECT_EQ(clamped.beats_per_bar, 12);
-    EXPECT_EQ(clamped.lead, 1.0);
+    EXPECT_EQ(clamped.lead, 2.0);
     EXPECT_EQ(clamped.octave, 7);
     EXPECT_EQ(clamped.velocity, 127);
     EXPECT_EQ(clamped.channel, 15);
@@ -399,7 +399,7 @@ TEST_P(AccompanistInLilv, TemplateChordsSoundOnTheBarLines) {
 
     const std::vector<Event> chords = take_midi(host, symbols::chords_out);
     EXPECT_EQ(chords, take::chords(first));
-    EXPECT_EQ(take_midi(host, symbols::cue_out), chords);
+    EXPECT_EQ(take_midi(host, symbols::cue_out), take::with_lead(chords, 0));
     EXPECT_EQ(host.allocations(), 0u);
 }
 
@@ -415,7 +415,8 @@ TEST_P(AccompanistInLilv, AnticipatingSendsEachCueLeadBeforeItsChord) {
     run_to(take_length);
     const std::vector<Event> chords = take_midi(host, symbols::chords_out);
     EXPECT_EQ(chords, take::chords(first));
-    EXPECT_EQ(take_midi(host, symbols::cue_out), take::shifted(chords, -4800));
+    EXPECT_EQ(take_midi(host, symbols::cue_out),
+              take::with_lead(take::shifted(chords, -4800), 100));
     EXPECT_EQ(host.allocations(), 0u);
 }
 
@@ -430,7 +431,8 @@ TEST_P(AccompanistInLilv, AtTheBarLineTheChordSoundsLeadAfterItsCue) {
     run_to(take_length);
     const std::vector<Event> chords = take_midi(host, symbols::chords_out);
     EXPECT_EQ(chords, take::chords(first, 4800));
-    EXPECT_EQ(take_midi(host, symbols::cue_out), take::shifted(chords, -4800));
+    EXPECT_EQ(take_midi(host, symbols::cue_out),
+              take::with_lead(take::shifted(chords, -4800), 100));
     EXPECT_EQ(host.allocations(), 0u);
 }
 
@@ -513,7 +515,8 @@ TEST_P(AccompanistInLilv, MovingEveryControlWhilePlayingAllocatesNothing) {
     for (const char* output : {symbols::chords_out, symbols::cue_out}) {
         std::map<int, int> sounding;
         for (const Event& e : take_midi(host, output))
-            sounding[(e.bytes[0] & 0x0F) * 128 + e.bytes[1]] += e.on() ? 1 : -1;
+            if ((e.bytes[0] & 0xF0) != 0xB0) // not the cues' lead
+                sounding[(e.bytes[0] & 0x0F) * 128 + e.bytes[1]] += e.on() ? 1 : -1;
         for (const auto& [key, count] : sounding)
             EXPECT_EQ(count, 0) << output << " key " << key;
     }
@@ -601,7 +604,7 @@ TEST(AccompanistLifecycle, ASmallOutputBufferDelaysButLosesNothing) {
     for (std::size_t i = 2; i < expected.size(); i += 3)
         expected[i].frame = (expected[i].frame / period + 1) * period;
     EXPECT_EQ(chords, expected);
-    EXPECT_EQ(take_midi(host, symbols::cue_out), take::chords(first));
+    EXPECT_EQ(take_midi(host, symbols::cue_out), take::with_lead(take::chords(first), 0));
     EXPECT_EQ(host.allocations(), 0u);
 }
 

@@ -81,6 +81,28 @@ inline std::vector<Event> chords(std::int64_t first, std::int64_t delay = 0, int
     return events;
 }
 
+/// A cue stream as the accompanist writes it: `notes` with each chord (the note-ons of one frame
+/// and channel) preceded by its lead, `lead_ms`, as controllers 16 (high seven bits) and 48 (low
+/// seven) on the chord's channel at the chord's frame.
+inline std::vector<Event> with_lead(const std::vector<Event>& notes, int lead_ms) {
+    std::vector<Event> out;
+    bool open = false;
+    std::int64_t frame = 0;
+    for (const Event& e : notes) {
+        if (e.on() && (!open || e.frame != frame)) {
+            const auto status = static_cast<std::uint8_t>(0xB0 | (e.bytes[0] & 0x0F));
+            out.push_back({e.frame, {status, 16, static_cast<std::uint8_t>(lead_ms >> 7)}});
+            out.push_back({e.frame, {status, 48, static_cast<std::uint8_t>(lead_ms & 0x7F)}});
+            open = true;
+            frame = e.frame;
+        } else if (!e.on() && e.frame != frame) {
+            open = false;
+        }
+        out.push_back(e);
+    }
+    return out;
+}
+
 /// `events` with every frame moved by `by`.
 inline std::vector<Event> shifted(std::vector<Event> events, std::int64_t by) {
     for (Event& e : events)

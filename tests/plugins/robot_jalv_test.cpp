@@ -97,8 +97,8 @@ TEST(RobotUnderJalv, TheHandStrikesEveryChordTheAccompanistPlays) {
     JalvProcess accompanist_jalv{
         jalv(server.name(), accompanist::uris::plugin, accompanist_client,
              {tempo, "model=1", std::string("lead=") + lead, "anticipate=1"})};
-    JalvProcess robot_jalv{jalv(server.name(), robot_plugin::uris::plugin, robot_client,
-                                {"mode=1", std::string("cue_lead=") + lead})};
+    JalvProcess robot_jalv{
+        jalv(server.name(), robot_plugin::uris::plugin, robot_client, {"mode=1", "cue_lead=0"})};
     jack::MidiPlayer player{human, server.client_name("player"), server.name()};
     jack::MidiRecorder chords{4096, server.client_name("chords"), server.name()};
     jack::MidiRecorder keys{4096, server.client_name("keys"), server.name()};

@@ -15,9 +15,11 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <string>
@@ -96,9 +98,16 @@ public:
         return run_until([&] { return out(symbols::status) == status; });
     }
 
-    /// A chord's note-ons on cue_in, one period from now.
-    std::uint64_t cue(std::initializer_list<int> notes) {
+    /// A chord's note-ons on cue_in, one period from now; with `carried_ms`, after the lead as
+    /// the accompanist stamps it (controllers 16 and 48, milliseconds).
+    std::uint64_t cue(std::initializer_list<int> notes, std::optional<int> carried_ms = {}) {
         const std::uint64_t frame = host.clock() + period + 10;
+        if (carried_ms) {
+            const auto high = static_cast<std::uint8_t>(*carried_ms >> 7);
+            const auto low = static_cast<std::uint8_t>(*carried_ms & 0x7F);
+            host.queue_midi(symbols::cue_in, frame, std::array<std::uint8_t, 3>{0xB0, 16, high});
+            host.queue_midi(symbols::cue_in, frame, std::array<std::uint8_t, 3>{0xB0, 48, low});
+        }
         for (int note : notes) {
             const std::array<std::uint8_t, 3> on{0x90, static_cast<std::uint8_t>(note), 100};
             host.queue_midi(symbols::cue_in, frame, on);
@@ -200,6 +209,31 @@ TEST(RobotPlugin, TheSimulatedArmStrikesEachCuedChordOnKeysOut) {
         return on == 3 && off == 3;
     }));
     EXPECT_EQ(rt.host.allocations(), 0u);
+}
+
+// The accompanist's cues carry their lead: the arm strikes that long after the cue, whatever its
+// own cue_lead control says (that is for streams without one), and a carried lead shorter than
+// the arm needs is counted late.
+TEST(RobotPlugin, ACueStreamsOwnLeadDecidesWhenItsChordSounds) {
+    RealTimeHost rt;
+    ASSERT_TRUE(rt.status_is(statuses::running));
+    const float lead = rt.out(symbols::lead);
+    rt.host.control(symbols::cue_lead) = 0.0f; // would make every stroke late
+    const int carried = static_cast<int>(std::ceil(1000.0 * (lead + 0.3)));
+    const std::uint64_t cued = rt.cue({67, 71, 74}, carried); // G B D
+    ASSERT_TRUE(rt.run_until([&] { return rt.pitch_classes_struck().size() == 3; }));
+    const auto keys = rt.keys();
+    const auto first = std::find_if(keys.begin(), keys.end(),
+                                    [](const auto& k) { return (k.bytes[0] & 0xF0) == 0x90; });
+    ASSERT_NE(first, keys.end());
+    // Loosely, as above: the host's periods and the arm's thread share a loaded machine's clock.
+    EXPECT_NEAR((static_cast<double>(first->frame) - static_cast<double>(cued)) / rate,
+                carried / 1000.0, 0.25);
+    EXPECT_EQ(rt.out(symbols::late_cues), 0.0f);
+    rt.run_for(1.0);
+    rt.cue({60, 64, 67}, 100); // 0.1 s: far less than the arm needs
+    rt.run_for(0.2);
+    EXPECT_EQ(rt.out(symbols::late_cues), 1.0f);
 }
 
 TEST(RobotPlugin, RefusesCuesItCannotPlayAndCountsLateOnes) {

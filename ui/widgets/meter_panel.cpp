@@ -69,6 +69,12 @@ MeterPanel::MeterPanel(QWidget* parent) : QWidget(parent) {
     bars_->setObjectName(QStringLiteral("bars_measured"));
     bars_->setAlignment(Qt::AlignCenter);
     column->addWidget(bars_);
+    partner_ = new QLabel(this);
+    partner_->setObjectName(QStringLiteral("partner"));
+    partner_->setAlignment(Qt::AlignCenter);
+    partner_->setWordWrap(true);
+    column->addWidget(partner_);
+    set_partner({});
 
     chart_ = new_styled_chart(tr("Time gap per measured bar (human − partner)"));
     chart_->legend()->hide();
@@ -194,6 +200,14 @@ QString MeterPanel::bars_text() const {
 
 QList<QPointF> MeterPanel::time_gaps() const {
     return points_->points();
+}
+
+void MeterPanel::set_partner(const QString& what) {
+    partner_->setText(what.isEmpty() ? tr("Measuring: –") : tr("Measuring: %1").arg(what));
+}
+
+QString MeterPanel::partner_text() const {
+    return partner_->text();
 }
 
 } // namespace duet::ui

@@ -61,6 +61,10 @@ public:
     QString mae_text() const;
     QString mean_abs_tg_text() const;
     QString bars_text() const;
+    /// Which voice the meter measures as the partner, as the host says ("the arm's keys (Duet
+    /// Robot:keys_out)"); empty: not known.
+    void set_partner(const QString& what);
+    QString partner_text() const;
     /// The chart's points: (measured bar, TG in ms).
     QList<QPointF> time_gaps() const;
     QChart* chart() const { return chart_; }
@@ -83,6 +87,7 @@ private:
     QLabel* mae_ = nullptr;
     QLabel* mean_abs_tg_ = nullptr;
     QLabel* bars_ = nullptr;
+    QLabel* partner_ = nullptr;
     QChart* chart_ = nullptr;
     QChartView* view_ = nullptr;
     QLineSeries* line_ = nullptr;

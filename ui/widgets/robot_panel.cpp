@@ -12,6 +12,7 @@
 #include <QPushButton>
 #include <QSignalBlocker>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -24,6 +25,7 @@ constexpr const char* kMode = "mode";
 constexpr const char* kReset = "reset";
 constexpr const char* kStatus = "status";
 constexpr const char* kLead = "lead";
+constexpr const char* kLateCues = "late_cues";
 constexpr std::array<const char*, robot::kJointCount> kJoints = {"joint_1", "joint_2", "joint_3",
                                                                  "joint_4", "joint_5", "joint_6"};
 /// Names of the status values 0 … 7, when the port has no scale points.
@@ -78,8 +80,22 @@ RobotPanel::RobotPanel(const robot::RobotModel& model, QWidget* parent) : QWidge
     status_->setFont(bold);
     lead_ = new QLabel(this);
     lead_->setObjectName(QStringLiteral("lead"));
+    late_ = new QLabel(this);
+    late_->setObjectName(QStringLiteral("late_cues"));
+    late_->setToolTip(tr("Cues that came with less than the required lead: their strokes "
+                         "sounded late"));
+    piano_ = new QComboBox(this);
+    piano_->setObjectName(QStringLiteral("piano_port"));
+    piano_->setToolTip(tr("In robot mode the real piano sounds: its MIDI output is what the meter "
+                          "measures"));
+    connect(piano_, &QComboBox::activated, this, [this](int i) {
+        if (i >= 0)
+            emit piano_port_chosen(piano_->itemData(i).toString());
+    });
     readings->addRow(tr("Status"), status_);
     readings->addRow(tr("Required lead"), lead_);
+    readings->addRow(tr("Late cues"), late_);
+    readings->addRow(tr("Piano MIDI out"), piano_);
     column->addLayout(readings);
 
     auto* angles = new QGridLayout;
@@ -119,6 +135,7 @@ void RobotPanel::set_surface(ControlSurface* robot) {
     reset_port_ = port(kReset);
     status_port_ = port(kStatus);
     lead_port_ = port(kLead);
+    late_port_ = port(kLateCues);
     for (std::size_t j = 0; j < joint_ports_.size(); ++j)
         joint_ports_[j] = port(kJoints[j]);
     reset_pending_ = false;
@@ -167,6 +184,7 @@ void RobotPanel::refresh() {
         status_->setText(tr("No robot"));
         status_->setStyleSheet(QString());
         lead_->setText(QStringLiteral("–"));
+        late_->setText(QStringLiteral("–"));
         for (QLabel* label : joints_)
             label->setText(QStringLiteral("–"));
         return;
@@ -196,6 +214,14 @@ void RobotPanel::refresh() {
     }
     lead_->setText(lead_port_ ? tr("%1 s").arg(double(surface_->control(*lead_port_)), 0, 'f', 3)
                               : QStringLiteral("–"));
+    if (late_port_) {
+        const float late = surface_->control(*late_port_);
+        late_->setText(QString::number(double(late), 'f', 0));
+        late_->setStyleSheet(late > 0.0f ? QStringLiteral("color: #c0392b; font-weight: bold;")
+                                         : QString());
+    } else {
+        late_->setText(QStringLiteral("–"));
+    }
 
     robot::Joints q = robot::Joints::Zero();
     for (std::size_t j = 0; j < joint_ports_.size(); ++j) {
@@ -209,6 +235,17 @@ void RobotPanel::refresh() {
             QStringLiteral("%1°").arg(double(angle) * 180.0 / std::numbers::pi, 0, 'f', 1));
     }
     arm_->set_joints(q);
+}
+
+void RobotPanel::set_piano_ports(const QStringList& ports, const QString& current) {
+    const QSignalBlocker blocker(piano_);
+    piano_->clear();
+    piano_->addItem(tr("(none)"), QString());
+    for (const QString& p : ports)
+        piano_->addItem(p, p);
+    if (!current.isEmpty() && piano_->findData(current) < 0)
+        piano_->addItem(tr("%1 (absent)").arg(current), current);
+    piano_->setCurrentIndex(std::max(0, piano_->findData(current)));
 }
 
 } // namespace duet::ui

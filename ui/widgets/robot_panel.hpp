@@ -5,6 +5,7 @@
 #include "widgets/control_surface.hpp"
 
 #include <QString>
+#include <QStringList>
 #include <QWidget>
 #include <array>
 #include <cstdint>
@@ -25,12 +26,13 @@ class EmergencyStopButton;
 /// it from anywhere in the application), the mode selector (simulation / emulator / robot) and a
 /// Reset button (pulses the `reset` trigger: clears a fault or a protective stop, retries a lost
 /// connection) and Keyboard… (asks for the calibration editor), the arm's status and the lead it
-/// requires, the six joint angles, and the arm drawn from them from the side and from above
-/// (ArmView).
+/// requires, the cues that came too late for it (red when any did), the real piano's MIDI output
+/// (robot mode: the partner the meter measures; the host offers the ports), the six joint
+/// angles, and the arm drawn from them from the side and from above (ArmView).
 ///
 /// Fed from the robot plugin's controls by refresh() (the window's ~30 Hz timer): symbols mode,
-/// emergency_stop, reset (inputs), status, lead, joint_1 … joint_6 (outputs). A port the surface
-/// lacks shows "–" and its widget is disabled.
+/// emergency_stop, reset (inputs), status, lead, late_cues, joint_1 … joint_6 (outputs). A port the
+/// surface lacks shows "–" and its widget is disabled.
 class RobotPanel : public QWidget {
     Q_OBJECT
 public:
@@ -51,6 +53,11 @@ public:
     QPushButton* calibrate_button() const { return calibrate_; }
     QLabel* status_label() const { return status_; }
     QLabel* lead_label() const { return lead_; }
+    QLabel* late_cues_label() const { return late_; }
+    /// The MIDI outputs offered as the real piano's (robot mode: what the meter measures), and
+    /// the one the session names (shown even when absent).
+    void set_piano_ports(const QStringList& ports, const QString& current);
+    QComboBox* piano_box() const { return piano_; }
     QLabel* joint_label(int joint) const { return joints_[std::size_t(joint)]; }
     ArmView* arm_view() const { return arm_; }
 
@@ -60,6 +67,8 @@ public slots:
 signals:
     /// The user asked to edit the keyboard calibration.
     void calibrate_requested();
+    /// The user chose the real piano's MIDI output (empty: none).
+    void piano_port_chosen(const QString& port);
 
 private:
     using Port = std::optional<std::uint32_t>;
@@ -67,7 +76,7 @@ private:
     void pulse_reset();
 
     ControlSurface* surface_ = nullptr;
-    Port mode_port_, reset_port_, status_port_, lead_port_;
+    Port mode_port_, reset_port_, status_port_, lead_port_, late_port_;
     std::array<Port, robot::kJointCount> joint_ports_{};
     bool reset_pending_ = false;
     std::optional<float> shown_status_;
@@ -78,6 +87,8 @@ private:
     QPushButton* calibrate_ = nullptr;
     QLabel* status_ = nullptr;
     QLabel* lead_ = nullptr;
+    QLabel* late_ = nullptr;
+    QComboBox* piano_ = nullptr;
     std::array<QLabel*, robot::kJointCount> joints_{};
     ArmView* arm_ = nullptr;
 };

@@ -39,16 +39,16 @@ TEST(TempoTracker, OnsetsBetweenGridPositionsAreSkipped) {
     TempoTracker t;
     t.start(0.0, 60.0);
     // 0.25 beats after beat 1: as far from 0.0 as from 0.5.
-    EXPECT_LT(t.observe(1.25), 0.0);
+    EXPECT_TRUE(std::isnan(t.observe(1.25)));
     EXPECT_EQ(t.onsets_skipped(), 1);
     EXPECT_DOUBLE_EQ(t.bpm(), 60.0);
 }
 
 TEST(TempoTracker, NothingBeforeStartAndNoNonFiniteTimes) {
     TempoTracker t;
-    EXPECT_LT(t.observe(1.0), 0.0);
+    EXPECT_TRUE(std::isnan(t.observe(1.0)));
     t.start(0.0, 90.0);
-    EXPECT_LT(t.observe(std::nan("")), 0.0);
+    EXPECT_TRUE(std::isnan(t.observe(std::nan(""))));
     EXPECT_DOUBLE_EQ(t.bpm(), 90.0);
 }
 
@@ -58,6 +58,66 @@ TEST(TempoTracker, ThePriorIsClampedToTheTuningsBounds) {
     EXPECT_DOUBLE_EQ(t.bpm(), 300.0);
     t.start(0.0, std::nan(""));
     EXPECT_DOUBLE_EQ(t.bpm(), 90.0);
+}
+
+TEST(TempoTracker, ASuddenSlowDownIsNotTakenForADottedRhythm) {
+    // 110 BPM, then from beat 8 on 77 BPM: 1.43 beats of 110 each, nearly a dotted quarter. The
+    // hypothesis test re-fits from the last onset before the change and keeps the beat count.
+    TempoTracker t;
+    t.start(0.0, 110.0);
+    const double fast = 60.0 / 110.0, slow = 60.0 / 77.0;
+    for (int i = 1; i <= 8; ++i)
+        t.observe(fast * i);
+    double position = 0.0;
+    for (int i = 1; i <= 8; ++i)
+        position = t.observe(8 * fast + slow * i);
+    EXPECT_EQ(t.recoveries(), 1);
+    EXPECT_DOUBLE_EQ(position, 16.0);
+    EXPECT_NEAR(t.bpm(), 77.0, 0.5);
+    EXPECT_NEAR(t.time_of(20.0), 8 * fast + 12 * slow, 0.005);
+}
+
+TEST(TempoTracker, ASuddenSpeedUpIsFollowedOnTheRightBeats) {
+    TempoTracker t;
+    t.start(0.0, 110.0);
+    const double before = 60.0 / 110.0, after = 60.0 / 143.0;
+    for (int i = 1; i <= 8; ++i)
+        t.observe(before * i);
+    double position = 0.0;
+    for (int i = 1; i <= 8; ++i)
+        position = t.observe(8 * before + after * i);
+    EXPECT_DOUBLE_EQ(position, 16.0);
+    EXPECT_NEAR(t.bpm(), 143.0, 1.0);
+}
+
+TEST(TempoTracker, AFermataAcrossTheBarLineResumesOnIt) {
+    // Quarter notes at 60 BPM; beat 4 (position 3) held two beats: the next onset is the bar line.
+    TempoTracker t;
+    t.start(0.0, 60.0);
+    for (int i = 1; i <= 3; ++i)
+        t.observe(i);
+    EXPECT_DOUBLE_EQ(t.observe(5.0), 4.0);
+    EXPECT_EQ(t.holds(), 1);
+    EXPECT_DOUBLE_EQ(t.observe(6.0), 5.0);
+    EXPECT_NEAR(t.bpm(), 60.0, 0.5);
+}
+
+TEST(TempoTracker, AHalfNoteOnBeatThreeIsNoFermata) {
+    TempoTracker t;
+    t.start(0.0, 60.0);
+    t.observe(1.0);
+    EXPECT_DOUBLE_EQ(t.observe(2.0), 2.0);
+    EXPECT_DOUBLE_EQ(t.observe(4.0), 4.0);
+    EXPECT_EQ(t.holds(), 0);
+}
+
+TEST(TempoTracker, APickupStartsBeforeBarOneAndAShiftRenumbers) {
+    TempoTracker t;
+    t.start(1.0, 60.0, 4, -1.0);
+    EXPECT_DOUBLE_EQ(t.time_of(0.0), 2.0);
+    EXPECT_DOUBLE_EQ(t.observe(2.0), 0.0);
+    t.shift(-1.0);
+    EXPECT_DOUBLE_EQ(t.time_of(0.0), 3.0);
 }
 
 } // namespace

@@ -1,0 +1,137 @@
+#include "engine/arm_link.hpp"
+
+#include "accompanist.lv2/accompanist_uris.hpp"
+#include "engine/rehearsal.hpp"
+#include "jack/jack_error.hpp"
+#include "meter.lv2/meter_uris.hpp"
+#include "midi/cue_lead.hpp"
+#include "robot.lv2/robot_uris.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+namespace duet::engine {
+
+namespace acc = duet::plugins::accompanist;
+namespace met = duet::plugins::meter;
+namespace rob = duet::plugins::robot;
+
+std::string_view name(PartnerSource source) noexcept {
+    switch (source) {
+    case PartnerSource::chords:
+        return "the chords";
+    case PartnerSource::arm_keys:
+        return "the arm's keys";
+    case PartnerSource::piano:
+        return "the piano";
+    case PartnerSource::none:
+        return "nothing";
+    }
+    return "nothing";
+}
+
+ArmLinkState ArmLink::derive() const {
+    ArmLinkState s;
+    host::PluginInstance* accompanist = rehearsal_.accompanist();
+    host::PluginInstance* arm = rehearsal_.robot();
+    if (accompanist && arm && !arm->bypassed() &&
+        rehearsal_.graph().connected(accompanist->jack_port_name(acc::symbols::cue_out),
+                                     arm->jack_port_name(rob::symbols::cue_in))) {
+        s.arm_active = true;
+        s.mode = robot_mode_name(arm->control(rob::symbols::mode));
+        const float required = arm->control(rob::symbols::lead);
+        if (std::isfinite(required) && required > 0.0f) {
+            s.required_lead = required;
+            s.lead = midi::cue_lead::milliseconds(required) / 1000.0;
+        }
+        s.late_cues = arm->control(rob::symbols::late_cues);
+    }
+    if (!s.arm_active) {
+        s.partner = PartnerSource::chords;
+        if (accompanist)
+            s.partner_port = accompanist->jack_port_name(acc::symbols::chords_out);
+    } else if (s.mode == "robot") {
+        s.partner_port = rehearsal_.piano_port();
+        s.partner = s.partner_port.empty() ? PartnerSource::none : PartnerSource::piano;
+    } else {
+        s.partner = PartnerSource::arm_keys;
+        s.partner_port = arm->jack_port_name(rob::symbols::keys_out);
+    }
+    return s;
+}
+
+void ArmLink::feed(const std::string& destination, const std::string& wanted,
+                   const std::vector<std::string>& managed) {
+    jack::Client& graph = rehearsal_.graph();
+    for (const std::string& source : managed)
+        if (source != wanted && graph.connected(source, destination))
+            graph.disconnect(source, destination);
+    if (wanted.empty() || graph.connected(wanted, destination))
+        return;
+    try {
+        graph.connect(wanted, destination);
+    } catch (const jack::JackError&) {
+        // A piano that is not plugged in: describe() says the partner is not connected, and
+        // the next update tries again.
+    }
+}
+
+void ArmLink::apply(const ArmLinkState& wanted) {
+    if (host::PluginInstance* accompanist = rehearsal_.accompanist()) {
+        const auto lead = static_cast<float>(wanted.lead);
+        if (accompanist->control(acc::symbols::lead) != lead)
+            accompanist->set_control(acc::symbols::lead, lead);
+        const float anticipate = wanted.arm_active ? 1.0f : 0.0f;
+        if (accompanist->control(acc::symbols::anticipate) != anticipate)
+            accompanist->set_control(acc::symbols::anticipate, anticipate);
+    }
+    std::vector<std::string> managed;
+    std::string chords, keys;
+    if (host::PluginInstance* accompanist = rehearsal_.accompanist())
+        managed.push_back(chords = accompanist->jack_port_name(acc::symbols::chords_out));
+    if (host::PluginInstance* arm = rehearsal_.robot())
+        managed.push_back(keys = arm->jack_port_name(rob::symbols::keys_out));
+    if (!rehearsal_.piano_port().empty())
+        managed.push_back(rehearsal_.piano_port());
+    if (SynthClient* synth = rehearsal_.synth()) {
+        // What sounds through the synth: the chords, or the arm's keys; a real arm's piano
+        // sounds by itself.
+        const std::string sounds = wanted.partner == PartnerSource::chords     ? chords
+                                   : wanted.partner == PartnerSource::arm_keys ? keys
+                                                                               : std::string();
+        feed(synth->midi_in(), sounds, managed);
+    }
+    if (host::PluginInstance* meter = rehearsal_.meter())
+        feed(meter->jack_port_name(met::symbols::partner_in), wanted.partner_port, managed);
+}
+
+bool ArmLink::update() {
+    const ArmLinkState wanted = derive();
+    apply(wanted);
+    const bool changed = !applied_once_ || !(wanted == state_);
+    state_ = wanted;
+    applied_once_ = true;
+    return changed;
+}
+
+std::string ArmLink::describe() const {
+    std::string line = "partner: ";
+    if (state_.partner_port.empty())
+        line += std::string(name(state_.partner));
+    else
+        line += state_.partner_port + " (" + std::string(name(state_.partner)) + ")";
+    if (state_.partner == PartnerSource::none)
+        line += ": name the piano's MIDI output in the session (robot mode)";
+    char lead[96];
+    if (state_.arm_active)
+        std::snprintf(lead, sizeof lead, "; arm in %s mode, lead %.3f s (the arm needs %.3f s)",
+                      state_.mode.c_str(), state_.lead, state_.required_lead);
+    else
+        std::snprintf(lead, sizeof lead, "; no arm active, lead 0");
+    line += lead;
+    if (state_.late_cues > 0.0f)
+        line += "; " + std::to_string(static_cast<long>(state_.late_cues)) + " cues came late";
+    return line;
+}
+
+} // namespace duet::engine

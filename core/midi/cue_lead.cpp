@@ -1,0 +1,96 @@
+#include "midi/cue_lead.hpp"
+
+#include <cmath>
+
+namespace duet::midi::cue_lead {
+
+namespace {
+
+constexpr std::uint8_t note_on_status = 0x90;
+constexpr std::uint8_t control_status = 0xB0;
+
+bool is_note_on(const MidiEvent& e) noexcept {
+    return e.size == 3 && (e.bytes[0] & 0xF0) == note_on_status && e.bytes[2] > 0;
+}
+
+MidiEvent controller(std::uint32_t frame, std::uint8_t channel, std::uint8_t number,
+                     std::uint8_t value) noexcept {
+    MidiEvent e;
+    e.frame = frame;
+    e.size = 3;
+    e.bytes = {static_cast<std::uint8_t>(control_status | channel), number, value};
+    return e;
+}
+
+} // namespace
+
+std::uint16_t milliseconds(double seconds) noexcept {
+    if (!(seconds > 0.0))
+        return 0;
+    if (seconds >= max_seconds)
+        return 16383;
+    // Rounded up, but not for a float's last bits (under a microsecond): 0.964 s is 964 ms.
+    return static_cast<std::uint16_t>(std::ceil(seconds * 1000.0 - 1e-3));
+}
+
+std::size_t stamp(std::span<const MidiEvent> cues, double lead_seconds, std::span<MidiEvent> out,
+                  std::size_t& dropped) noexcept {
+    const std::uint16_t ms = milliseconds(lead_seconds);
+    const auto high = static_cast<std::uint8_t>(ms >> 7);
+    const auto low = static_cast<std::uint8_t>(ms & 0x7F);
+    std::size_t n = 0;
+    bool group_open = false;
+    std::uint32_t group_frame = 0;
+    std::uint8_t group_channel = 0;
+    for (const MidiEvent& e : cues) {
+        if (is_note_on(e)) {
+            const std::uint8_t channel = e.bytes[0] & 0x0F;
+            const bool new_group =
+                !group_open || e.frame != group_frame || channel != group_channel;
+            if (new_group) {
+                if (out.size() - n < 3) { // the pair and this note, or nothing of the group
+                    ++dropped;
+                    group_open = false;
+                    continue;
+                }
+                out[n++] = controller(e.frame, channel, msb_controller, high);
+                out[n++] = controller(e.frame, channel, lsb_controller, low);
+                group_open = true;
+                group_frame = e.frame;
+                group_channel = channel;
+            }
+        } else {
+            group_open = group_open && e.frame == group_frame;
+        }
+        if (n == out.size()) {
+            ++dropped;
+            continue;
+        }
+        out[n++] = e;
+    }
+    return n;
+}
+
+bool Reader::read(const MidiEvent& event) noexcept {
+    if (event.size != 3 || (event.bytes[0] & 0xF0) != control_status)
+        return false;
+    if (event.bytes[1] == msb_controller) {
+        msb_ = event.bytes[2] & 0x7F;
+        return true;
+    }
+    if (event.bytes[1] == lsb_controller) {
+        if (msb_ >= 0)
+            value_ms_ = (msb_ << 7) | (event.bytes[2] & 0x7F);
+        msb_ = -1;
+        return true;
+    }
+    return false;
+}
+
+std::optional<double> Reader::lead() const noexcept {
+    if (value_ms_ < 0)
+        return std::nullopt;
+    return value_ms_ / 1000.0;
+}
+
+} // namespace duet::midi::cue_lead

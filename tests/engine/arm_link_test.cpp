@@ -1,0 +1,198 @@
+// The arm's side of the patch (engine::ArmLink) on a private jackd with the project's plugins:
+// one lead, derived from the arm and followed live; one partner, heard and measured, never
+// doubled; and the default session's arm landing on the human's downbeats.
+#include "accompanist.lv2/accompanist_uris.hpp"
+#include "engine/arm_link.hpp"
+#include "engine/demo.hpp"
+#include "engine/rehearsal.hpp"
+#include "engine/take.hpp"
+#include "engine_fixture.hpp"
+#include "jack/midi_player.hpp"
+#include "robot.lv2/robot_uris.hpp"
+#include "score/melody_file.hpp"
+#include "support/eventually.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace duet::engine::test {
+namespace {
+
+namespace acc = duet::plugins::accompanist;
+namespace rob = duet::plugins::robot;
+using duet::test::eventually;
+using namespace std::chrono_literals;
+
+class ArmLinkTest : public EngineJackTest {
+protected:
+    Session demo() const { return demo_session(melody(), suffix); }
+    std::string port(const std::string& client, const char* symbol) const {
+        return client + suffix + ":" + symbol;
+    }
+    std::string chords_out() const { return port("Duet Accompanist", acc::symbols::chords_out); }
+    std::string keys_out() const { return port("Duet Robot", rob::symbols::keys_out); }
+    std::string synth_in() const { return "Duet Synth" + suffix + ":midi_in"; }
+    std::string partner_in() const { return "Duet Meter" + suffix + ":partner_in"; }
+
+    /// The sources of `destination` among Duet's partner sources and `extra`.
+    std::vector<std::string> fed(const std::string& destination,
+                                 const std::vector<std::string>& extra = {}) {
+        std::vector<std::string> sources;
+        std::vector<std::string> candidates = {chords_out(), keys_out()};
+        candidates.insert(candidates.end(), extra.begin(), extra.end());
+        for (const std::string& s : candidates)
+            if (observer.connected(s, destination))
+                sources.push_back(s);
+        return sources;
+    }
+};
+
+// The arm's required lead to the millisecond above, as the accompanist must be told it.
+float lead_for(const host::PluginInstance& arm) {
+    return static_cast<float>(std::ceil(arm.control(rob::symbols::lead) * 1000.0f - 1e-3f) /
+                              1000.0);
+}
+
+TEST_F(ArmLinkTest, TheAccompanistAnticipatesByTheLeadTheArmNeeds) {
+    Rehearsal rehearsal(demo(), options());
+    host::PluginInstance& arm = *rehearsal.robot();
+    host::PluginInstance& accompanist = *rehearsal.accompanist();
+    ASSERT_GT(arm.control(rob::symbols::lead), 0.5f) << "the arm reported no lead on opening";
+    // Told before the first note: the constructor waited for the arm's figure.
+    EXPECT_FLOAT_EQ(accompanist.control(acc::symbols::lead), lead_for(arm));
+    EXPECT_EQ(accompanist.control(acc::symbols::anticipate), 1.0f);
+    const ArmLinkState& state = rehearsal.arm_link().state();
+    EXPECT_TRUE(state.arm_active);
+    EXPECT_EQ(state.mode, "simulation");
+    EXPECT_EQ(state.partner, PartnerSource::arm_keys);
+
+    // A longer servo lookahead delays every stroke: the arm asks for more, and the accompanist
+    // follows without anyone setting it.
+    const float before = accompanist.control(acc::symbols::lead);
+    arm.set_control(rob::symbols::lookahead, 0.05f);
+    ASSERT_TRUE(eventually(
+        [&] {
+            rehearsal.follow_arm();
+            return arm.control(rob::symbols::lead) > before + 0.005f &&
+                   accompanist.control(acc::symbols::lead) == lead_for(arm);
+        },
+        30s))
+        << "lead " << arm.control(rob::symbols::lead) << " s, the accompanist's "
+        << accompanist.control(acc::symbols::lead);
+
+    // Bypassed, the arm is out of the patch: no lead, and the chords are heard again.
+    arm.set_bypassed(true);
+    EXPECT_TRUE(rehearsal.follow_arm());
+    EXPECT_EQ(accompanist.control(acc::symbols::lead), 0.0f);
+    EXPECT_EQ(accompanist.control(acc::symbols::anticipate), 0.0f);
+    EXPECT_FALSE(rehearsal.arm_link().state().arm_active);
+}
+
+TEST_F(ArmLinkTest, WhatSoundsIsWhatIsMeasuredAndNothingIsDoubled) {
+    Rehearsal rehearsal(demo(), options());
+    // Simulation: the arm's keys sound and are measured, the chords go to neither.
+    EXPECT_TRUE(eventually([&] {
+        return fed(synth_in()) == std::vector<std::string>{keys_out()} &&
+               fed(partner_in()) == std::vector<std::string>{keys_out()};
+    }));
+    EXPECT_EQ(rehearsal.arm_link().state().partner_port, keys_out());
+
+    // The cues unpatched from the arm (qjackctl): no arm is active, the chords are the partner.
+    observer.disconnect(port("Duet Accompanist", acc::symbols::cue_out),
+                        port("Duet Robot", rob::symbols::cue_in));
+    EXPECT_TRUE(rehearsal.follow_arm());
+    EXPECT_EQ(rehearsal.arm_link().state().partner, PartnerSource::chords);
+    EXPECT_EQ(fed(synth_in()), std::vector<std::string>{chords_out()});
+    EXPECT_EQ(fed(partner_in()), std::vector<std::string>{chords_out()});
+    EXPECT_EQ(rehearsal.accompanist()->control(acc::symbols::lead), 0.0f);
+
+    // Patched again, in robot mode: the real piano sounds, so the synth gets nothing of Duet's;
+    // with no piano named nothing is measured, and the user is told so.
+    observer.connect(port("Duet Accompanist", acc::symbols::cue_out),
+                     port("Duet Robot", rob::symbols::cue_in));
+    rehearsal.robot()->set_control(rob::symbols::mode, rob::modes::robot);
+    EXPECT_TRUE(rehearsal.follow_arm());
+    EXPECT_EQ(rehearsal.arm_link().state().partner, PartnerSource::none);
+    EXPECT_TRUE(fed(synth_in()).empty());
+    EXPECT_TRUE(fed(partner_in()).empty());
+    EXPECT_NE(rehearsal.arm_link().describe().find("piano"), std::string::npos)
+        << rehearsal.arm_link().describe();
+
+    // The piano's MIDI out, named: it is the partner the meter measures (and not the synth's).
+    jack::MidiPlayer piano({}, server.client_name("piano"), server.name());
+    rehearsal.set_piano_port(piano.port_name());
+    const std::vector<std::string> foreign = rehearsal.foreign_midi_outputs();
+    EXPECT_NE(std::find(foreign.begin(), foreign.end(), piano.port_name()), foreign.end());
+    EXPECT_TRUE(rehearsal.follow_arm());
+    EXPECT_EQ(rehearsal.arm_link().state().partner, PartnerSource::piano);
+    EXPECT_EQ(fed(partner_in(), {piano.port_name()}), std::vector<std::string>{piano.port_name()});
+    EXPECT_TRUE(fed(synth_in(), {piano.port_name()}).empty());
+    // It is the session's, and comes back with it.
+    EXPECT_EQ(rehearsal.capture().robot.piano_port, piano.port_name());
+}
+
+// The default session on a private jackd: the player (drifting and jittering, as the demo's
+// does) → the accompanist → the arm in simulation, whose keys are what the human hears. Each bar
+// whose written downbeat has a melody note: the arm's struck chord must land on the human's
+// downbeat (TG = t_human − t_arm at the heavy beat), on the arm's required lead with no cue late.
+TEST_F(ArmLinkTest, TheDefaultSessionsArmLandsOnTheHumansDownbeats) {
+    const score::Melody written = score::load_melody(default_demo_melody());
+    Rehearsal rehearsal(demo_session(default_demo_melody(), suffix), options());
+    TakeRecorder recorder(rehearsal);
+    ASSERT_TRUE(eventually([&] { return recorder.connected(); }));
+    ASSERT_TRUE(eventually([&] {
+        rehearsal.follow_arm();
+        return rehearsal.accompanist()->pending_control_changes() == 0 &&
+               rehearsal.robot()->pending_control_changes() == 0;
+    }));
+    const jack_nframes_t start = rehearsal.start_player(0.5);
+    jack::MidiPlayer& player = *rehearsal.player();
+    ASSERT_TRUE(
+        eventually([&] { return player.start_frame() == start && player.finished(); }, 180s));
+    const double bar = 60.0 / written.bpm * written.beats_per_bar;
+    std::this_thread::sleep_for(std::chrono::duration<double>(2.0 * bar)); // the last chord
+    const RecordedTake take = recorder.take(start);
+    EXPECT_EQ(take.partner, "the arm's keys");
+    EXPECT_EQ(take.partner_source, keys_out());
+    ASSERT_EQ(take.melody.size(), written.notes.size());
+
+    // The recorded melody note i is written note i (12 ms of jitter reorders nothing here).
+    const double first = written.notes.front().on;
+    int downbeats = 0, struck = 0;
+    double sum = 0.0, worst = 0.0;
+    for (std::size_t i = 0; i < written.notes.size(); ++i) {
+        const double position = (written.notes[i].on - first) / bar;
+        const double nearest = std::round(position);
+        if (std::abs(position - nearest) > 1e-6 || nearest < 1.0)
+            continue; // not a downbeat, or bar 1 (no chord yet)
+        ++downbeats;
+        const double human = take.melody[i].on;
+        double best = 1e9;
+        for (const midi::Note& key : take.chords)
+            if (std::abs(human - key.on) < std::abs(best))
+                best = human - key.on;
+        if (std::abs(best) > 0.25 * bar / written.beats_per_bar)
+            continue; // no stroke within a quarter of a beat
+        ++struck;
+        sum += std::abs(best);
+        worst = std::max(worst, std::abs(best));
+    }
+    ASSERT_GT(downbeats, 8);
+    const double mean = struck > 0 ? sum / struck : 1.0;
+    std::printf("default session: %d of %d downbeats struck by the arm, mean |TG| %.1f ms, "
+                "worst %.1f ms, %g late cues\n",
+                struck, downbeats, 1000.0 * mean, 1000.0 * worst,
+                rehearsal.robot()->control(rob::symbols::late_cues));
+    // Every downbeat, within the demo's own jitter of it; never a beat off.
+    EXPECT_EQ(struck, downbeats);
+    EXPECT_LT(mean, 0.035);
+    EXPECT_EQ(rehearsal.robot()->control(rob::symbols::late_cues), 0.0f);
+}
+
+} // namespace
+} // namespace duet::engine::test
