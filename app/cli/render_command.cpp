@@ -57,6 +57,8 @@ accompanist:
                           clash corrected) or bar (the paper: the bar-line chord on every stroke)
   --downbeat-window S     the downbeat stroke may wait S seconds (0..0.04) for the human's
                           downbeat note (default 0)
+  --pickup BEATS          the melody begins BEATS before bar 1 (an anacrusis, in half beats),
+                          or auto: found from the first bars' long notes (default 0)
   --octave N              octave of the chords' root, MIDI numbering (default 3: C3 = 48)
   --velocity N            chord velocity 1..127, or 0 to follow the melody (default 80)
   --phrase-end BARS       a silence this long ends the phrase (default 2)
@@ -116,6 +118,10 @@ accompany::Settings settings_from(const Args& args, double melody_bpm) {
         throw UsageError("--harmony: listen or bar, not '" + harmony + "'");
     s.harmony = harmony == "listen" ? accompany::Harmony::listen : accompany::Harmony::bar;
     s.downbeat_window = args.number_or("--downbeat-window", 0.0, 0.0, 0.04);
+    if (args.value_or("--pickup", "0") == "auto")
+        s.pickup_beats = -1.0;
+    else
+        s.pickup_beats = args.number_or("--pickup", 0.0, 0.0, s.beats_per_bar - 0.5);
     s.octave = static_cast<int>(args.number_or("--octave", 3, 1, 7));
     s.velocity = static_cast<int>(args.number_or("--velocity", 80, 0, 127));
     s.phrase_end_bars = args.number_or("--phrase-end", 2, 0.5, 16);
@@ -182,6 +188,7 @@ int render(std::span<char* const> argv) {
                      "--strokes",
                      "--harmony",
                      "--downbeat-window",
+                     "--pickup",
                      "--phrase-end",
                      "--period",
                      "--drift",
@@ -346,6 +353,7 @@ int render(std::span<char* const> argv) {
           {"strokes", settings.strokes == 0 ? json("paper") : json(settings.strokes)},
           {"harmony", std::string(accompany::name(settings.harmony))},
           {"downbeat_window", settings.downbeat_window},
+          {"pickup_beats", settings.pickup_beats},
           {"phrase_end_bars", settings.phrase_end_bars},
           {"sample_rate", sample_rate},
           {"period", period}}},

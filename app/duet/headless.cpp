@@ -64,7 +64,7 @@ int run_supervised(const engine::Session& session, engine::RehearsalOptions opti
         if (seconds > 0.0 && elapsed >= seconds && !(loop && playing))
             break;
         if (playing) {
-            const double bar = 60.0 / r->melody_bpm() * r->beats_per_bar();
+            const double bar = r->bar_seconds();
             const PlaybackLoop::Step next = loop_state.step(*r->player(), bar, elapsed);
             if (next == PlaybackLoop::Step::end)
                 break;
@@ -87,7 +87,7 @@ int bars_with_onsets(const engine::Rehearsal& rehearsal) {
     const auto& notes = rehearsal.performance();
     if (notes.empty())
         return 0;
-    const double bar = 60.0 / rehearsal.melody_bpm() * rehearsal.beats_per_bar();
+    const double bar = rehearsal.bar_seconds();
     const double first = notes.front().on;
     std::set<long> bars;
     for (const midi::Note& n : notes)
@@ -171,6 +171,7 @@ int run_headless(const Arguments& args) {
         if (const auto it = result.take.accompanist.find("bar");
             it != result.take.accompanist.end())
             std::printf("accompanist: bar = %g\n", it->second);
+        std::printf("%s\n", rehearsal.arm_link().describe().c_str());
         if (const jack::MidiPlayer* player = rehearsal.player()) {
             const int bars = bars_with_onsets(rehearsal);
             std::printf("player: %u playbacks of %d bars, %u bars played, %zu late events, %zu "

@@ -103,7 +103,7 @@ PlayResult play_headless(Rehearsal& rehearsal, const PlayOptions& options,
         start = recorder->now(); // a live take: from now
     }
     const auto began = clock::now();
-    const double bar = 60.0 / rehearsal.melody_bpm() * rehearsal.beats_per_bar();
+    const double bar = rehearsal.bar_seconds();
     for (;;) {
         if (stop && *stop)
             break;

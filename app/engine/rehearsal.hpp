@@ -83,6 +83,8 @@ public:
     const std::vector<midi::Note>& performance() const { return performance_; }
     double melody_bpm() const { return melody_bpm_; }
     int beats_per_bar() const { return beats_per_bar_; }
+    /// The melody's written bar, s.
+    double bar_seconds() const { return 60.0 / melody_bpm_ * beats_per_bar_; }
     /// Where the melody came from, as resolved.
     const std::filesystem::path& melody_path() const { return melody_path_; }
 

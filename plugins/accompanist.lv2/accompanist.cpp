@@ -73,6 +73,7 @@ ControlInputs Accompanist::read_controls() const noexcept {
     read(port_release_gap, c.release_gap);
     read(port_listen, c.listen);
     read(port_downbeat_window, c.downbeat_window);
+    read(port_pickup, c.pickup);
     return c;
 }
 

@@ -56,6 +56,7 @@ inline constexpr const char* lstm_loaded = "lstm_loaded";
 inline constexpr const char* reset = "reset";
 inline constexpr const char* listen = "listen";
 inline constexpr const char* downbeat_window = "downbeat_window";
+inline constexpr const char* pickup = "pickup";
 } // namespace symbols
 
 /// Values of the `model` control.

@@ -50,6 +50,7 @@ accompany::Settings to_settings(const ControlInputs& c) noexcept {
     s.release_gap = seconds(c.release_gap);
     s.harmony = c.listen > 0.5f ? accompany::Harmony::listen : accompany::Harmony::bar;
     s.downbeat_window = seconds(c.downbeat_window);
+    s.pickup_beats = static_cast<double>(c.pickup);
     return accompany::sanitized(s);
 }
 

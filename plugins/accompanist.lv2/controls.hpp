@@ -23,6 +23,7 @@ struct ControlInputs {
     float release_gap = 0.02f;
     float listen = 1.0f;
     float downbeat_window = 0.0f;
+    float pickup = 0.0f;
 };
 
 /// The engine settings for these control values, sanitized: integers are rounded, times in

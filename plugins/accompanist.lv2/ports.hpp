@@ -31,6 +31,7 @@ enum PortIndex : std::uint32_t {
     port_reset,           ///< control in: trigger, a rise ends the phrase now
     port_listen,          ///< control in: toggle, re-choose each stroke from the bar heard so far
     port_downbeat_window, ///< control in: s the downbeat stroke may wait for the human's note
+    port_pickup,          ///< control in: beats before bar 1 (anacrusis), -1 found from the notes
     port_count
 };
 

@@ -129,7 +129,8 @@ TEST(AccompanistBundle, LoadsAsDuetAccompanistWithItsPorts) {
                                                symbols::lstm_loaded,
                                                symbols::reset,
                                                symbols::listen,
-                                               symbols::downbeat_window};
+                                               symbols::downbeat_window,
+                                               symbols::pickup};
     ASSERT_EQ(lilv_plugin_get_num_ports(plugin), expected.size());
     for (std::uint32_t i = 0; i < expected.size(); ++i) {
         const LilvPort* port = lilv_plugin_get_port_by_index(plugin, i);
@@ -203,6 +204,7 @@ TEST(AccompanistBundle, ControlDefaultsAndRangesAreTheEngineSettings) {
         {symbols::release_gap, 0, 0.2, d.release_gap},
         {symbols::listen, 0, 1, d.harmony == accompany::Harmony::listen ? 1.0 : 0.0},
         {symbols::downbeat_window, 0, 0.04, d.downbeat_window},
+        {symbols::pickup, -1, 11.5, d.pickup_beats},
     };
     for (const Expected& e : expected) {
         SCOPED_TRACE(e.symbol);
@@ -223,6 +225,7 @@ TEST(AccompanistBundle, ControlDefaultsAndRangesAreTheEngineSettings) {
     beyond.tolerance = 1;
     beyond.release_gap = 1;
     beyond.downbeat_window = 1;
+    beyond.pickup_beats = 12;
     const accompany::Settings clamped = accompany::sanitized(beyond);
     EXPECT_EQ(clamped.tempo_bpm, 300.0);
     EXPECT_EQ(clamped.beats_per_bar, 12);
@@ -233,6 +236,7 @@ TEST(AccompanistBundle, ControlDefaultsAndRangesAreTheEngineSettings) {
     EXPECT_EQ(clamped.phrase_end_bars, 16.0);
     EXPECT_EQ(clamped.tolerance, 0.2);
     EXPECT_EQ(clamped.release_gap, 0.2);
+    EXPECT_EQ(clamped.pickup_beats, 11.5); // half a beat short of a 12-beat bar
     EXPECT_EQ(clamped.downbeat_window, 0.04);
 }
 

@@ -30,6 +30,14 @@ TEST(MeterPanel, ShowsDashesUntilTheMeterHasValues) {
     EXPECT_EQ(panel.mae_text(), "–");
 }
 
+TEST(MeterPanel, SaysWhichVoiceItMeasures) {
+    MeterPanel panel;
+    EXPECT_EQ(panel.partner_text(), "Measuring: –");
+    panel.set_partner("the arm's keys (simulation mode) — Duet Robot:keys_out");
+    EXPECT_EQ(panel.partner_text(),
+              "Measuring: the arm's keys (simulation mode) — Duet Robot:keys_out");
+}
+
 TEST(MeterPanel, AddsAPointPerMeasuredBarAndClearsOnANewTake) {
     FakeSurface meter(controls_of(meter_uri));
     MeterPanel panel;

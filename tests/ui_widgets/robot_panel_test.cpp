@@ -119,6 +119,36 @@ TEST_F(RobotPanelTest, ShowsStatusLeadAndJoints) {
     }
 }
 
+// Cues that came too late for the arm are shown, in red once there is one.
+TEST_F(RobotPanelTest, ShowsTheLateCues) {
+    robot.write(robot_plugin::symbols::late_cues, 0.0f);
+    panel.refresh();
+    EXPECT_EQ(panel.late_cues_label()->text(), "0");
+    EXPECT_TRUE(panel.late_cues_label()->styleSheet().isEmpty());
+    robot.write(robot_plugin::symbols::late_cues, 3.0f);
+    panel.refresh();
+    EXPECT_EQ(panel.late_cues_label()->text(), "3");
+    EXPECT_TRUE(panel.late_cues_label()->styleSheet().contains("color"));
+}
+
+// The host offers the MIDI outputs a real piano may be on; the one the session names stays
+// offered when it is absent, and a choice is reported.
+TEST_F(RobotPanelTest, OffersThePianosMidiOutput) {
+    panel.set_piano_ports({"Piano:midi_out", "USB MIDI:capture_1"}, "Gone:out");
+    QComboBox* piano = panel.piano_box();
+    ASSERT_EQ(piano->count(), 4);
+    EXPECT_EQ(piano->itemText(0), "(none)");
+    EXPECT_EQ(piano->currentText(), "Gone:out (absent)");
+    QString chosen = "unset";
+    QObject::connect(&panel, &RobotPanel::piano_port_chosen,
+                     [&](const QString& port) { chosen = port; });
+    piano->setCurrentIndex(1);
+    emit piano->activated(1);
+    EXPECT_EQ(chosen, "Piano:midi_out");
+    emit piano->activated(0);
+    EXPECT_EQ(chosen, "");
+}
+
 TEST_F(RobotPanelTest, TheModeSelectorSetsTheMode) {
     QComboBox* mode = panel.mode_box();
     ASSERT_EQ(mode->count(), 3);

@@ -144,6 +144,9 @@ TEST_F(MainWindowTest, AMelodyPlayedMovesTheChordLaneTheMetersAndThePianoRoll) {
     EXPECT_NE(window.meter_panel()->si_text(), QStringLiteral("–"));
     EXPECT_NE(window.meter_panel()->mae_text(), QStringLiteral("–"));
     EXPECT_NE(window.meter_panel()->mean_abs_tg_text(), QStringLiteral("–"));
+    // What is measured is what sounds: the simulated arm's keys.
+    EXPECT_TRUE(window.meter_panel()->partner_text().contains(QStringLiteral("the arm's keys")))
+        << window.meter_panel()->partner_text().toStdString();
     EXPECT_FALSE(window.chord_lane()->history().isEmpty());
     EXPECT_NE(window.chord_lane()->bar(), QStringLiteral("Bar –"));
     EXPECT_GT(window.piano_roll()->visible_human(), 0u);
