@@ -11,7 +11,9 @@ namespace duet::accompany {
 struct TempoTrackerTuning {
     double onset_noise = 0.02;       ///< sd of a human onset around its intended time
     double phase_drift = 0.005;      ///< sd added to the beat's phase per beat elapsed
-    double period_drift = 0.04;      ///< sd of the relative change of the beat period per beat
+    double period_drift = 0.06;      ///< sd of the relative change of the beat period per beat
+                                     ///< (0.04 lags a ±20 % drift; 0.08 overshoots rubato and
+                                     ///< the re-fits of ±30 % changes: docs/accompanist.md)
     double prior_uncertainty = 0.15; ///< sd of the prior tempo, relative to the prior
     double downbeat_window = 0.45;   ///< how close (beats) an onset must be to a bar line, ...
     double strong_beat_window = 0.3; ///< ... to the middle beat of an even meter, ...
@@ -95,6 +97,11 @@ struct TempoTrackerTuning {
 /// keeps stops explaining them: a few thousand multiplications, rarely. The paper's per-bar
 /// re-synchronisation is the special case that only corrects the phase at downbeats; it cannot
 /// follow a drifting tempo within a bar.
+///
+/// A third state (the tempo's rate of change, a constant-acceleration model) was measured and not
+/// kept: against a ±20 % drift it lowered the mean gap at the engine's bar lines, but a rate learnt
+/// from a misplaced onset extrapolates the error, so it lost more of the human's true downbeats,
+/// and it overshot rubato (docs/accompanist.md).
 ///
 /// Everything is noexcept and allocation-free (fixed arrays); the object is a few hundred bytes.
 class TempoTracker {
