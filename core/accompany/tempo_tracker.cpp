@@ -39,18 +39,15 @@ void TempoTracker::start(double time, double prior_bpm, int beats_per_bar,
     skipped_ = 0;
     recoveries_ = 0;
     holds_ = 0;
+    revisions_ = 0;
+    fork_.active = false;
     next_ = 0;
     count_ = 0;
     if (started_)
         remember({reference_time_, reference_beats_, 0.0, false});
 }
 
-double TempoTracker::observe(double time) noexcept {
-    if (!started_ || !std::isfinite(time)) {
-        ++skipped_;
-        return kNaN;
-    }
-    const double raw = reference_beats_ + (time - reference_time_) / period_;
+double TempoTracker::place(double raw) const noexcept {
     // Candidates: the two beats around the onset and the half beat between them.
     double position = kNaN;
     double best = 1.0; // |distance| / window; inside the window when <= 1
@@ -62,32 +59,42 @@ double TempoTracker::observe(double time) noexcept {
             position = candidate;
         }
     }
-    if (position < reference_beats_)
-        position = kNaN;
-
-    const double r = tuning_.onset_noise * tuning_.onset_noise;
-    if (const double held = held_bar_line(time, raw, position); !std::isnan(held)) {
-        // A fermata: the onset is the bar line after the held note; the tempo resumes.
-        reference_beats_ = held;
-        reference_time_ = time;
-        p_aa_ = r;
-        p_at_ = 0.0;
-        ++used_;
-        ++holds_;
-        remember({time, held, 0.0, false});
-        return held;
+    // After a long note (two beats or more) the metrical prior decides: an onset inside a strong
+    // beat's widened window is on that beat, however near a half beat beside it lies (the drift
+    // the long note hid puts it anywhere in the window; a syncopation after a long note is rare).
+    if (raw - reference_beats_ >= 2.0) {
+        double strongest = 1.0;
+        for (const double candidate : {below, below + 1.0}) {
+            const double w = window(candidate);
+            const double score = std::abs(raw - candidate) / w;
+            if (w > tuning_.beat_window && score <= strongest) {
+                strongest = score;
+                position = candidate;
+            }
+        }
     }
-    if (std::isnan(position)) {
-        // A fast note (a sixteenth, an ornament) between the grid positions is no sign of a
-        // misjudged tempo; a slower one is.
-        ++skipped_;
-        const bool fast = count_ > 0 && (time - recent(0).time) < 0.3 * period_;
-        remember({time, kNaN, fast ? 0.0 : tuning_.unexplained_cost, !fast});
-        recover();
-        return recent(0).position;
-    }
+    return position < reference_beats_ ? kNaN : position;
+}
 
+double TempoTracker::alternative(double raw, double position) const noexcept {
+    // The grid position nearest the onset other than the one it was placed on, when the onset
+    // came a long note after the reference and lies nearly as close to it.
+    if (!(raw - reference_beats_ >= tuning_.fork_after))
+        return kNaN;
+    double other = kNaN;
+    const double below = std::floor(raw);
+    for (const double candidate : {below, below + 0.5, below + 1.0})
+        if (candidate != position && candidate > reference_beats_ &&
+            (std::isnan(other) || std::abs(raw - candidate) < std::abs(raw - other)))
+            other = candidate;
+    if (std::isnan(other) || std::abs(raw - other) > tuning_.fork_distance)
+        return kNaN;
+    return other;
+}
+
+double TempoTracker::update(double position, double time) noexcept {
     // Predict the reference forward to `position` (F = [[1, d], [0, 1]], Q grows with d).
+    const double r = tuning_.onset_noise * tuning_.onset_noise;
     const double d = position - reference_beats_;
     const double q_phase = tuning_.phase_drift * tuning_.phase_drift * d;
     const double period_sd = tuning_.period_drift * period_;
@@ -108,15 +115,122 @@ double TempoTracker::observe(double time) noexcept {
     p_at_ = (1.0 - gain_a) * at;
     p_tt_ = std::max(tt - gain_t * at, 1e-12);
     reference_beats_ = position;
+    return innovation * innovation / s;
+}
+
+TempoTracker::Filter TempoTracker::state() const noexcept {
+    return {reference_beats_, reference_time_, period_, p_aa_, p_at_, p_tt_};
+}
+
+void TempoTracker::set_state(const Filter& f) noexcept {
+    reference_beats_ = f.beats;
+    reference_time_ = f.time;
+    period_ = f.period;
+    p_aa_ = f.p_aa;
+    p_at_ = f.p_at;
+    p_tt_ = f.p_tt;
+}
+
+bool TempoTracker::follow_alternative(double time, double filter_cost) noexcept {
+    // The other placement's filter takes the same onset; after fork_onsets of them the cheaper
+    // account of all of them wins.
+    const Filter kept = state();
+    set_state(fork_.filter);
+    const double raw = reference_beats_ + (time - reference_time_) / period_;
+    const double position = place(raw);
+    double cost = tuning_.unexplained_cost;
+    if (!std::isnan(position)) {
+        const double d = position - reference_beats_;
+        cost = update(position, time) + placement_cost(position, d);
+    }
+    fork_.filter = state();
+    set_state(kept);
+    fork_.positions[fork_.onsets] = position;
+    fork_.cost += cost;
+    fork_.filter_cost += filter_cost;
+    if (++fork_.onsets < std::min(tuning_.fork_onsets, static_cast<int>(kHistory) - 1) + 1)
+        return false;
+    fork_.active = false;
+    if (!(fork_.cost + tuning_.fork_margin < fork_.filter_cost))
+        return false;
+    set_state(fork_.filter);
+    for (int k = 0; k < fork_.onsets; ++k) {
+        Onset& o = recent(static_cast<std::size_t>(fork_.onsets - 1 - k));
+        o.position = fork_.positions[static_cast<std::size_t>(k)];
+        o.cost = 0.0;
+        o.miss = false;
+    }
+    ++revisions_;
+    return true;
+}
+
+double TempoTracker::observe(double time) noexcept {
+    if (!started_ || !std::isfinite(time)) {
+        ++skipped_;
+        return kNaN;
+    }
+    const double raw = reference_beats_ + (time - reference_time_) / period_;
+    double position = place(raw);
+
+    const double r = tuning_.onset_noise * tuning_.onset_noise;
+    if (const double held = held_bar_line(time, raw, position); !std::isnan(held)) {
+        // A fermata: the onset is the bar line after the held note; the tempo resumes.
+        fork_.active = false;
+        reference_beats_ = held;
+        reference_time_ = time;
+        p_aa_ = r;
+        p_at_ = 0.0;
+        ++used_;
+        ++holds_;
+        remember({time, held, 0.0, false});
+        return held;
+    }
+    if (std::isnan(position)) {
+        // A fast note (a sixteenth, an ornament) between the grid positions is no sign of a
+        // misjudged tempo; a slower one is.
+        ++skipped_;
+        const bool fast = count_ > 0 && (time - recent(0).time) < 0.3 * period_;
+        remember({time, kNaN, fast ? 0.0 : tuning_.unexplained_cost, !fast});
+        if (fork_.active)
+            follow_alternative(time, recent(0).cost);
+        if (recover())
+            fork_.active = false;
+        return recent(0).position;
+    }
+
+    // An ambiguous placement after a long note: the other one is followed too (below).
+    const double other = alternative(raw, position);
+    const double d = position - reference_beats_;
+    const bool strong = window(position) > tuning_.beat_window; // a long note's strong beat
+    Filter forked{};
+    double forked_cost = 0.0;
+    if (!std::isnan(other)) {
+        const Filter before = state();
+        forked_cost = update(other, time) + placement_cost(other, other - before.beats);
+        forked = state();
+        set_state(before);
+    }
+    const double z2 = update(position, time);
     ++used_;
     // A half beat with no onset on the beat before is what a misjudged tempo looks like too (a
     // quarter note at 80 BPM is a dotted one at 110): it counts as a miss, at its cost.
-    const double z2 = innovation * innovation / s;
     const bool offbeat = !whole(position) && !(d == 0.5);
+    // After a long note the onset lands on a strong beat (the metrical prior the widened windows
+    // stand for): placed there, its timing error is the drift the long note hid, not a miss.
+    const bool after_long = d >= 2.0 && strong;
     remember({time, position, z2 + placement_cost(position, d),
-              offbeat || z2 > tuning_.miss_sd * tuning_.miss_sd});
-    if (recent(0).miss)
-        recover();
+              offbeat || (!after_long && z2 > tuning_.miss_sd * tuning_.miss_sd)});
+    const bool revised = fork_.active && follow_alternative(time, recent(0).cost);
+    if (!std::isnan(other) && !revised && !fork_.active) {
+        fork_.active = true;
+        fork_.filter = forked;
+        fork_.positions[0] = other;
+        fork_.cost = forked_cost;
+        fork_.filter_cost = recent(0).cost;
+        fork_.onsets = 1;
+    }
+    if (recent(0).miss && recover())
+        fork_.active = false;
     return recent(0).position;
 }
 
@@ -289,14 +403,18 @@ double TempoTracker::window(double position) const noexcept {
     if (!whole(position))
         return tuning_.half_beat_window;
     // Timing errors add up over long notes; over short ones the plain beat window holds.
-    if (position - reference_beats_ < 2.0)
+    const double elapsed = position - reference_beats_;
+    if (elapsed < 2.0)
         return tuning_.beat_window;
+    // The tempo's error adds up over the note: past long_note_beats the strong windows grow with
+    // it.
+    const double growth = std::max(1.0, elapsed / tuning_.long_note_beats);
     if (bar_line(position))
-        return tuning_.downbeat_window;
+        return tuning_.downbeat_window * growth;
     const double half = beats_per_bar_ / 2;
     if (beats_per_bar_ % 2 == 0 && beats_per_bar_ >= 4 &&
         position - half * std::floor(position / half) == 0.0)
-        return tuning_.strong_beat_window;
+        return tuning_.strong_beat_window * growth;
     return tuning_.beat_window;
 }
 

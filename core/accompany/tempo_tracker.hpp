@@ -19,6 +19,9 @@ struct TempoTrackerTuning {
     double strong_beat_window = 0.3; ///< ... to the middle beat of an even meter, ...
     double beat_window = 0.2;        ///< ... to another beat ...
     double half_beat_window = 0.12;  ///< ... or to a half beat to be placed there
+    double long_note_beats = 3.0;    ///< past this many beats since the last onset the strong
+                                     ///< beats' windows grow in proportion (a tempo misjudged
+                                     ///< by 15 % over a whole note still finds its bar line)
     double tempo_range = 2.0;        ///< the tempo stays within prior / range .. prior * range
     double min_bpm = 30.0;           ///< the estimate is kept within these bounds
     double max_bpm = 300.0;
@@ -32,6 +35,12 @@ struct TempoTrackerTuning {
     double unexplained_cost = 9.0;  ///< cost of an onset skipped (by a hypothesis or the filter)
     double tempo_change_cost = 8.0; ///< cost per squared log ratio of the new period to the old
     double switch_margin = 3.0;     ///< a hypothesis must beat the filter's own cost by this much
+    // An ambiguous placement after a long note (the multi-hypothesis over its position).
+    double fork_after = 1.25;    ///< beats since the reference past which an onset may be ...
+    double fork_distance = 0.35; ///< ... this close (beats) to another grid position: both are
+                                 ///< followed ...
+    int fork_onsets = 3;         ///< ... over this many more onsets, and the other wins ...
+    double fork_margin = 2.0;    ///< ... when it explains them all this much more cheaply
     // Fermata: a note held much longer than the one before it, across a bar line.
     double hold_ratio = 1.75; ///< gap / previous inter-onset interval that makes a held note
 };
@@ -47,11 +56,16 @@ struct TempoTrackerTuning {
 /// is skipped). Two beats or more after the last placed onset, the windows widen with metrical
 /// weight (beat, the middle of an even bar, the bar line) because timing errors add up over long
 /// notes and melodies land on strong beats after them: after a whole note whose tempo was misjudged
-/// by 20 % the next onset is still taken for the bar line it is, not for the beat beside it. The
-/// onset's timing error then corrects both the phase a and the period T, weighted by their current
-/// uncertainties, and the reference moves to the onset's position. Uncertainty grows with the
-/// beats elapsed between onsets (phase_drift, period_drift), so after a pause the tracker trusts
-/// the next onsets more.
+/// by 20 % the next onset is still taken for the bar line it is, not for the beat beside it; past
+/// long_note_beats the windows of those strong beats grow in proportion to the beats elapsed (the
+/// error of the tempo adds up over the note). Two beats or more after the last onset, a strong beat
+/// whose window holds the onset also wins over a nearer half beat, and the onset is no miss however
+/// far off its prediction: that is the metrical prior (after a long note the melody lands on the
+/// bar line or the middle of the bar, rarely off the beat), and the error is the drift the long
+/// note hid. The onset's timing error then corrects both the phase a and the period T, weighted by
+/// their current uncertainties, and the reference moves to the onset's position. Uncertainty grows
+/// with the beats elapsed between onsets (phase_drift, period_drift), so after a pause the tracker
+/// trusts the next onsets more.
 ///
 /// A filter with a constant-tempo model follows drift and rubato, but not a sudden change of
 /// 30 %: after a slow-down from 110 to 80 BPM the next onsets fall between the predicted grid
@@ -77,6 +91,18 @@ struct TempoTrackerTuning {
 /// beside them. The half-beat cost is what tells a quarter note at 77 BPM from a dotted rhythm at
 /// 110 (1.43 beats of 110 is nearly 1.5), the empty-beat cost what tells it from half notes at
 /// 154, and the tempo-change cost keeps the tempo where nothing tells.
+///
+/// The placement itself can be ambiguous: under a drifting tempo the filter lags, and a dotted
+/// quarter after a quarter note came 1.76 predicted beats later, nearer the bar line (a half note)
+/// than its half beat; taken for the bar line, the filter sped up while the human slowed, and the
+/// bar was lost (jingle bells under a ±20 % drift). So an onset at least fork_after beats after the
+/// reference that lies within fork_distance of another grid position is followed both ways (a
+/// small multi-hypothesis): a second filter state takes the other placement, both take the next
+/// fork_onsets onsets, each placing and updating by its own prediction, and when the other's cost
+/// (squared normalized innovations plus the metrical prior, unexplained_cost per onset it cannot
+/// place) is fork_margin below the filter's, the filter takes its state and the onsets its
+/// positions (revisions()). One fork runs at a time; a fermata or a re-fit ends it. The engine's
+/// strokes committed meanwhile stay where they were committed.
 ///
 /// A fermata (a note held much longer than written, then the tempo resumes) cannot be told from
 /// a long note by timing alone. One place is clear: a note from a beat held across a bar line,
@@ -141,6 +167,8 @@ public:
     /// Times a hypothesis replaced the filter's state, and holds taken for fermatas, since start().
     [[nodiscard]] int recoveries() const noexcept { return recoveries_; }
     [[nodiscard]] int holds() const noexcept { return holds_; }
+    /// Times the other placement of an ambiguous onset won, since start().
+    [[nodiscard]] int revisions() const noexcept { return revisions_; }
     /// The standard deviation of the predicted time of the reference position, s.
     [[nodiscard]] double phase_sd() const noexcept;
 
@@ -160,6 +188,31 @@ private:
         double p_aa = 0.0, p_at = 0.0, p_tt = 0.0;
         std::array<double, kHistory> positions{}; ///< of the window's onsets (NaN: unexplained)
     };
+
+    /// The filter's state: the reference position and its time, the period, their covariance.
+    struct Filter {
+        double beats = 0.0, time = 0.0, period = 0.0;
+        double p_aa = 0.0, p_at = 0.0, p_tt = 0.0;
+    };
+    /// The other placement of an ambiguous onset, followed beside the filter.
+    struct Fork {
+        bool active = false;
+        Filter filter{};
+        double cost = 0.0, filter_cost = 0.0; ///< of the onsets since, each account's
+        int onsets = 0;                       ///< onsets since (the ambiguous one included)
+        std::array<double, kHistory> positions{};
+    };
+    /// The grid position the onset at `raw` (beats by the prediction) is placed on, or NaN.
+    [[nodiscard]] double place(double raw) const noexcept;
+    /// The other position an onset placed on `position` may be on, or NaN when it is clear.
+    [[nodiscard]] double alternative(double raw, double position) const noexcept;
+    /// The Kalman step for an onset at `time` on `position`; returns its squared normalized
+    /// innovation.
+    double update(double position, double time) noexcept;
+    [[nodiscard]] Filter state() const noexcept;
+    void set_state(const Filter& filter) noexcept;
+    /// Feeds the onset to the fork's filter; switches to it when it has won (true).
+    bool follow_alternative(double time, double filter_cost) noexcept;
 
     /// How far (beats) an onset may lie from `position` to be placed on it.
     [[nodiscard]] double window(double position) const noexcept;
@@ -185,7 +238,8 @@ private:
     int beats_per_bar_ = 4;
     // Covariance of (a, T).
     double p_aa_ = 0.0, p_at_ = 0.0, p_tt_ = 0.0;
-    int used_ = 0, skipped_ = 0, recoveries_ = 0, holds_ = 0;
+    int used_ = 0, skipped_ = 0, recoveries_ = 0, holds_ = 0, revisions_ = 0;
+    Fork fork_{};
     std::array<Onset, kHistory> history_{};
     std::size_t next_ = 0, count_ = 0;
 };

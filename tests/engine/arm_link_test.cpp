@@ -29,7 +29,10 @@ using duet::test::eventually;
 using namespace std::chrono_literals;
 
 class ArmLinkTest : public EngineJackTest {
-protected:
+public:
+    using EngineJackTest::options;
+    using EngineJackTest::suffix;
+
     Session demo() const { return demo_session(melody(), suffix); }
     std::string port(const std::string& client, const char* symbol) const {
         return client + suffix + ":" + symbol;
@@ -136,62 +139,103 @@ TEST_F(ArmLinkTest, WhatSoundsIsWhatIsMeasuredAndNothingIsDoubled) {
     EXPECT_EQ(rehearsal.capture().robot.piano_port, piano.port_name());
 }
 
-// The default session on a private jackd: the player (drifting and jittering, as the demo's
-// does) → the accompanist → the arm in simulation, whose keys are what the human hears. Each bar
-// whose written downbeat has a melody note: the arm's struck chord must land on the human's
-// downbeat (TG = t_human − t_arm at the heavy beat), on the arm's required lead with no cue late.
-TEST_F(ArmLinkTest, TheDefaultSessionsArmLandsOnTheHumansDownbeats) {
+/// How the arm's struck keys met the human's downbeats in one take.
+struct DownbeatFit {
+    int downbeats = 0;   ///< written downbeats (bar 2 on) that have a melody note
+    int struck = 0;      ///< of those, the ones the arm struck within a quarter of a beat
+    int within_half = 0; ///< ... within half a beat (not on another beat)
+    double mean = 1.0, worst = 0.0; ///< |TG| = |t_human − t_arm| within half a beat, s
+    float late_cues = 0.0f;
+};
+
+// The default session on a private jackd, its player drifting by ±`drift` over 8 bars with
+// `jitter` s of onset jitter: the player → the accompanist → the arm in simulation, whose keys
+// are what the human hears and what the take records as the partner. For each bar whose written
+// downbeat has a melody note, the arm's stroke nearest the human's downbeat (TG = t_human − t_arm
+// at the heavy beat).
+DownbeatFit play_default_session(ArmLinkTest& t, double drift, double jitter) {
     const score::Melody written = score::load_melody(default_demo_melody());
-    Rehearsal rehearsal(demo_session(default_demo_melody(), suffix), options());
+    Session session = demo_session(default_demo_melody(), t.suffix);
+    session.player.drift = drift;
+    session.player.jitter = jitter;
+    Rehearsal rehearsal(session, t.options());
     TakeRecorder recorder(rehearsal);
-    ASSERT_TRUE(eventually([&] { return recorder.connected(); }));
-    ASSERT_TRUE(eventually([&] {
+    EXPECT_TRUE(eventually([&] { return recorder.connected(); }));
+    EXPECT_TRUE(eventually([&] {
         rehearsal.follow_arm();
         return rehearsal.accompanist()->pending_control_changes() == 0 &&
                rehearsal.robot()->pending_control_changes() == 0;
     }));
     const jack_nframes_t start = rehearsal.start_player(0.5);
     jack::MidiPlayer& player = *rehearsal.player();
-    ASSERT_TRUE(
+    EXPECT_TRUE(
         eventually([&] { return player.start_frame() == start && player.finished(); }, 180s));
-    const double bar = 60.0 / written.bpm * written.beats_per_bar;
+    const double bar = rehearsal.bar_seconds();
     std::this_thread::sleep_for(std::chrono::duration<double>(2.0 * bar)); // the last chord
     const RecordedTake take = recorder.take(start);
     EXPECT_EQ(take.partner, "the arm's keys");
-    EXPECT_EQ(take.partner_source, keys_out());
-    ASSERT_EQ(take.melody.size(), written.notes.size());
-
-    // The recorded melody note i is written note i (12 ms of jitter reorders nothing here).
+    EXPECT_EQ(take.partner_source, t.keys_out());
+    DownbeatFit fit;
+    fit.late_cues = rehearsal.robot()->control(rob::symbols::late_cues);
+    if (take.melody.size() != written.notes.size()) {
+        ADD_FAILURE() << take.melody.size() << " melody notes recorded of " << written.notes.size();
+        return fit;
+    }
+    // The recorded melody note i is written note i (the jitter reorders nothing here).
     const double first = written.notes.front().on;
-    int downbeats = 0, struck = 0;
-    double sum = 0.0, worst = 0.0;
+    double sum = 0.0;
     for (std::size_t i = 0; i < written.notes.size(); ++i) {
         const double position = (written.notes[i].on - first) / bar;
         const double nearest = std::round(position);
         if (std::abs(position - nearest) > 1e-6 || nearest < 1.0)
             continue; // not a downbeat, or bar 1 (no chord yet)
-        ++downbeats;
+        ++fit.downbeats;
         const double human = take.melody[i].on;
         double best = 1e9;
         for (const midi::Note& key : take.chords)
             if (std::abs(human - key.on) < std::abs(best))
                 best = human - key.on;
-        if (std::abs(best) > 0.25 * bar / written.beats_per_bar)
-            continue; // no stroke within a quarter of a beat
-        ++struck;
+        const double beat = bar / written.beats_per_bar;
+        if (std::abs(best) >= 0.5 * beat)
+            continue; // on another beat
+        ++fit.within_half;
+        if (std::abs(best) <= 0.25 * beat)
+            ++fit.struck;
         sum += std::abs(best);
-        worst = std::max(worst, std::abs(best));
+        fit.worst = std::max(fit.worst, std::abs(best));
     }
-    ASSERT_GT(downbeats, 8);
-    const double mean = struck > 0 ? sum / struck : 1.0;
-    std::printf("default session: %d of %d downbeats struck by the arm, mean |TG| %.1f ms, "
-                "worst %.1f ms, %g late cues\n",
-                struck, downbeats, 1000.0 * mean, 1000.0 * worst,
-                rehearsal.robot()->control(rob::symbols::late_cues));
-    // Every downbeat, within the demo's own jitter of it; never a beat off.
-    EXPECT_EQ(struck, downbeats);
-    EXPECT_LT(mean, 0.035);
-    EXPECT_EQ(rehearsal.robot()->control(rob::symbols::late_cues), 0.0f);
+    if (fit.within_half > 0)
+        fit.mean = sum / fit.within_half;
+    std::printf("default session, drift %.2f, jitter %.0f ms: %d of %d downbeats struck by the "
+                "arm within a quarter beat (%d within half a beat), mean |TG| %.1f ms, worst "
+                "%.1f ms, %g late cues\n",
+                drift, 1000.0 * jitter, fit.struck, fit.downbeats, fit.within_half,
+                1000.0 * fit.mean, 1000.0 * fit.worst, fit.late_cues);
+    ::testing::Test::RecordProperty("mean_abs_tg_ms", std::to_string(1000.0 * fit.mean));
+    ::testing::Test::RecordProperty("worst_abs_tg_ms", std::to_string(1000.0 * fit.worst));
+    return fit;
+}
+
+// As the demo plays (±4 %, 12 ms): every downbeat, within the player's own jitter of it, on the
+// arm's required lead with no cue late.
+TEST_F(ArmLinkTest, TheDefaultSessionsArmLandsOnTheHumansDownbeats) {
+    const DownbeatFit fit = play_default_session(*this, 0.04, 0.012);
+    ASSERT_GT(fit.downbeats, 8);
+    EXPECT_EQ(fit.struck, fit.downbeats);
+    EXPECT_LT(fit.mean, 0.035);
+    EXPECT_EQ(fit.late_cues, 0.0f);
+}
+
+// A player drifting hard (±20 % over 8 bars, 15 ms): committed a second ahead, a stroke cannot
+// follow such a swing on time (docs/lead-and-partner.md gives the figures), but the arm keeps the
+// beat: no downbeat is struck on another beat, and no cue is late.
+TEST_F(ArmLinkTest, UnderAStrongDriftTheArmKeepsTheBeat) {
+    const DownbeatFit fit = play_default_session(*this, 0.2, 0.015);
+    ASSERT_GT(fit.downbeats, 8);
+    EXPECT_EQ(fit.within_half, fit.downbeats);
+    EXPECT_GE(fit.struck, fit.downbeats * 3 / 4);
+    EXPECT_LT(fit.mean, 0.12);
+    EXPECT_EQ(fit.late_cues, 0.0f);
 }
 
 } // namespace

@@ -22,7 +22,7 @@ protected:
 };
 
 TEST_F(AccompanistPorts, AreDescribedByIndex) {
-    ASSERT_EQ(ports.size(), 25u);
+    ASSERT_EQ(ports.size(), 26u);
     for (std::uint32_t i = 0; i < ports.size(); ++i)
         EXPECT_EQ(ports[i].index, i);
     EXPECT_EQ(ports[0].symbol, "melody_in");
@@ -31,6 +31,8 @@ TEST_F(AccompanistPorts, AreDescribedByIndex) {
     EXPECT_EQ(ports[21].symbol, "lstm_loaded");
     EXPECT_EQ(ports[22].symbol, "reset");
     EXPECT_TRUE(ports[22].is_input());
+    EXPECT_EQ(ports[25].symbol, "pickup");
+    EXPECT_TRUE(ports[25].is_input());
 }
 
 TEST_F(AccompanistPorts, MidiSequencesAreAtomPortsThatSupportMidi) {

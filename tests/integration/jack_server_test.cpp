@@ -32,10 +32,23 @@ TEST(JackServer, AnswersUnderItsOwnNameWithTheRequestedSettings) {
     options.sample_rate = 44100;
     options.period = 128;
     JackServer server(options);
-    EXPECT_THAT(server.name(), StartsWith("duet-test-" + std::to_string(getpid()) + "-"));
+    EXPECT_THAT(server.name(), StartsWith("duet-test-slot-"));
     jack::Client client(server.client_name("probe"), server.name());
     EXPECT_EQ(client.sample_rate(), 44100u);
     EXPECT_EQ(client.buffer_size(), 128u);
+}
+
+// A jackd killed outright keeps its row in JACK's table of 8 servers; the next server of its
+// name takes the row back. Ten servers killed one after another: each later one still starts.
+TEST(JackServer, ServersKilledWithoutUnregisteringDoNotFillJacksTable) {
+    for (int i = 0; i < 10; ++i) {
+        JackServer server;
+        ASSERT_EQ(kill(server.pid(), SIGKILL), 0);
+        // The destructor reaps it and frees the slot.
+    }
+    JackServer last;
+    jack::Client client(last.client_name("probe"), last.name());
+    EXPECT_EQ(client.sample_rate(), 48000u);
 }
 
 TEST(JackServer, TwoServersInOneProcessAreIndependent) {

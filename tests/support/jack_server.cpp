@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <exception>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -13,6 +14,7 @@
 #include <string_view>
 #include <system_error>
 #include <thread>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -20,6 +22,7 @@
 
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/file.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -44,7 +47,43 @@ using namespace std::chrono_literals;
 constexpr auto poll_interval = 10ms;
 constexpr auto stop_grace = 5s;
 
-// "<pid>-<counter>": unique among the servers of all processes running at one time.
+// JACK 2 registers every server of a machine in one table of 8 (/dev/shm/jack-shm-registry). A
+// server killed without unregistering (SIGKILL, a crash) keeps its row, and JACK gives a row back
+// only to a new server of the same name: under ever-new names, dead servers would fill the table
+// and then every jackd fails ("Failed to open server"). So the tests' servers take their names
+// from a few slots, each held by an exclusive lock on a file while its server lives; a slot a dead
+// process held is free again (the kernel drops its lock), and its next server reclaims the row.
+constexpr int server_slots = 6; // of JACK's 8, leaving room for a user's own servers
+constexpr auto slot_wait = 300s;
+
+// Takes the first free slot: its server name, and the locked file's descriptor (-1 when the
+// name was chosen by the test). Waits, bounded, while every slot is taken.
+std::pair<std::string, int> take_server_slot() {
+    const std::filesystem::path dir = std::filesystem::temp_directory_path();
+    const auto deadline = std::chrono::steady_clock::now() + slot_wait;
+    for (;;) {
+        for (int slot = 0; slot < server_slots; ++slot) {
+            const std::string name = "duet-test-slot-" + std::to_string(slot);
+            const std::filesystem::path lock =
+                dir / (name + "-" + std::to_string(getuid()) + ".lock");
+            const int fd = open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0600);
+            if (fd < 0)
+                throw std::system_error(errno, std::generic_category(),
+                                        "JackServer: open " + lock.string());
+            if (flock(fd, LOCK_EX | LOCK_NB) == 0)
+                return {name, fd};
+            close(fd);
+        }
+        if (std::chrono::steady_clock::now() >= deadline)
+            throw std::runtime_error("JackServer: all " + std::to_string(server_slots) +
+                                     " test server slots stayed taken for " +
+                                     std::to_string(slot_wait.count()) +
+                                     " s (JACK registers 8 servers at most)");
+        std::this_thread::sleep_for(100ms);
+    }
+}
+
+// "<pid>-<counter>": unique among the clients of all processes running at one time.
 std::string unique_tag() {
     static std::atomic<unsigned> counter{0};
     return std::to_string(getpid()) + "-" + std::to_string(counter++);
@@ -161,7 +200,12 @@ JackServer::JackServer() : JackServer(Options{}) {}
 
 JackServer::JackServer(Options options) : options_(std::move(options)) {
     tag_ = unique_tag();
-    name_ = options_.name.empty() ? "duet-test-" + tag_ : options_.name;
+    if (options_.name.empty()) {
+        std::tie(name_, slot_fd_) = take_server_slot();
+        remove_leftover_shared_memory(); // of a server that died under this name
+    } else {
+        name_ = options_.name;
+    }
     log_path_ = std::filesystem::temp_directory_path() / ("duet-jackd-" + tag_ + ".log");
     const std::string jackd = find_program("jackd");
     const std::string jack_wait = find_program("jack_wait");
@@ -186,8 +230,15 @@ JackServer::JackServer(Options options) : options_(std::move(options)) {
         stop();
         std::error_code ignored;
         std::filesystem::remove(log_path_, ignored);
+        release_slot();
         throw;
     }
+}
+
+void JackServer::release_slot() noexcept {
+    if (slot_fd_ >= 0)
+        close(slot_fd_); // drops the lock: the slot's name is free for the next server
+    slot_fd_ = -1;
 }
 
 void JackServer::wait_until_answering(pid_t waiter) {
@@ -221,6 +272,7 @@ JackServer::~JackServer() {
         std::cerr << "JackServer: what jackd said for server '" << name_ << "':\n" << log() << "\n";
     std::error_code ignored;
     std::filesystem::remove(log_path_, ignored);
+    release_slot();
 }
 
 void JackServer::stop() noexcept {

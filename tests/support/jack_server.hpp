@@ -8,8 +8,11 @@
 namespace duet::test {
 
 /// A private JACK server for one test: `jackd -n <name> -d dummy -r <rate> -p <period>`, run as
-/// a child process under a name unique to this test process (its pid and a counter), so tests
-/// running in parallel never meet each other's servers.
+/// a child process under a name no other running test uses: one of a few slots
+/// ("duet-test-slot-N"), each held by a file lock while its server lives, so that a server that
+/// died without unregistering leaves its row in JACK's 8-row server table to the next server of
+/// its name instead of filling the table (jack_server.cpp). With every slot taken, the
+/// constructor waits for one (at most 300 s).
 ///
 /// The constructor returns once `jack_wait -w` reaches the server and throws std::runtime_error,
 /// naming the server and quoting jackd's output, when it exits or does not answer in time. The
@@ -53,6 +56,7 @@ public:
 private:
     void wait_until_answering(pid_t waiter);
     void remove_leftover_shared_memory() const noexcept;
+    void release_slot() noexcept;
     std::string log() const;
 
     Options options_;
@@ -61,6 +65,7 @@ private:
     std::filesystem::path log_path_;
     pid_t pid_ = -1;
     bool running_ = false;
+    int slot_fd_ = -1; ///< the locked slot file while the server has its name; -1 none
 };
 
 } // namespace duet::test

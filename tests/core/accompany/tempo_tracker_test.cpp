@@ -1,5 +1,6 @@
 #include "accompany/tempo_tracker.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -120,5 +121,42 @@ TEST(TempoTracker, APickupStartsBeforeBarOneAndAShiftRenumbers) {
     EXPECT_DOUBLE_EQ(t.time_of(0.0), 3.0);
 }
 
+TEST(TempoTracker, AfterAWholeNoteTheBarLineWinsOverANearerHalfBeat) {
+    // Quarter notes at 120 BPM, then a whole note played 15 % long: the next onset is 4.6 beats
+    // on by the tracked tempo, 0.1 beat from the half beat and 0.6 from the bar line.
+    TempoTracker t;
+    t.start(0.0, 120.0);
+    for (int i = 1; i <= 4; ++i)
+        EXPECT_DOUBLE_EQ(t.observe(0.5 * i), i);
+    EXPECT_DOUBLE_EQ(t.observe(2.0 + 4 * 0.5 * 1.15), 8.0);
+    EXPECT_LT(t.bpm(), 120.0); // the long note's excess is drift, learnt, not a miss
+    EXPECT_EQ(t.recoveries(), 0);
+}
+
+TEST(TempoTracker, AnAmbiguousDottedQuarterIsRevisedByTheOnsetsAfter) {
+    // Quarter notes at 120 BPM; from beat 12 the human slows by 4 % a beat, which the filter
+    // follows a few per cent behind. The dotted quarter from beat 18 then lands 1.61 tracked beats
+    // on, nearer the bar line (a half note) than its half beat: taken for the bar line at first,
+    // the other placement, followed beside it, explains the next three onsets better and wins.
+    const auto time_of = [](double beats) {
+        double t = 0.0;
+        for (double x = 0.0; x < beats; x += 0.5)
+            t += 0.25 * std::pow(1.04, std::max(0.0, x - 12.0));
+        return t;
+    };
+    TempoTracker t;
+    t.start(0.0, 120.0);
+    for (int b = 1; b <= 18; ++b)
+        EXPECT_DOUBLE_EQ(t.observe(time_of(b)), b);
+    EXPECT_DOUBLE_EQ(t.observe(time_of(19.5)), 20.0); // ambiguous: the bar line for now
+    t.observe(time_of(20.0));
+    t.observe(time_of(21.0));
+    EXPECT_DOUBLE_EQ(t.observe(time_of(22.0)), 22.0);
+    EXPECT_EQ(t.revisions(), 1);
+    EXPECT_EQ(t.recoveries(), 0);
+    for (int b = 23; b <= 26; ++b)
+        EXPECT_DOUBLE_EQ(t.observe(time_of(b)), b);
+    EXPECT_NEAR(t.bpm(), 120.0 / std::pow(1.04, 14.0), 3.0);
+}
 } // namespace
 } // namespace duet::accompany
