@@ -273,12 +273,7 @@ bool TempoTracker::recover() noexcept {
     if (!found || best.unexplained > std::max(1, fast) ||
         !(best.cost + tuning_.switch_margin < filter_cost))
         return false;
-    reference_beats_ = best.position;
-    reference_time_ = best.time;
-    period_ = best.period;
-    p_aa_ = best.p_aa;
-    p_at_ = best.p_at;
-    p_tt_ = best.p_tt;
+    set_state({best.position, best.time, best.period, best.p_aa, best.p_at, best.p_tt});
     for (std::size_t age = 0; age < anchor; ++age) {
         Onset& o = recent(age);
         o.position = best.positions[age];
