@@ -4,6 +4,9 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <system_error>
 
 #include <lv2/atom/atom.h>
 #include <lv2/core/lv2.h>
@@ -55,12 +58,44 @@ std::string take_node_text(LilvNode* node) {
     return text;
 }
 
+namespace {
+
+/// `path` (folders separated by ':') with each relative folder made absolute from the working
+/// directory: lilv takes the folders for file URIs and crashes on a relative one ("attempt to map
+/// invalid URI", lilv 0.24).
+std::string absolute_folders(const std::string& path) {
+    std::string joined;
+    std::size_t start = 0;
+    while (start <= path.size()) {
+        const std::size_t colon = std::min(path.find(':', start), path.size());
+        std::string folder = path.substr(start, colon - start);
+        start = colon + 1;
+        if (folder.empty())
+            continue;
+        if (folder.front() != '/' && folder.front() != '~') {
+            std::error_code error;
+            const std::filesystem::path absolute = std::filesystem::absolute(folder, error);
+            if (!error)
+                folder = absolute.lexically_normal().string();
+        }
+        joined += (joined.empty() ? "" : ":") + folder;
+    }
+    return joined;
+}
+
+} // namespace
+
 World::World(const std::optional<std::string>& lv2_path)
     : world_(lilv_world_new()), lv2_path_(lv2_path) {
     if (world_ == nullptr)
         throw HostError("cannot create the LV2 world (lilv_world_new failed)");
-    if (lv2_path_ && !lv2_path_->empty()) {
-        LilvNode* path = lilv_new_string(world_, lv2_path_->c_str());
+    // The folders asked for, or $LV2_PATH as lilv would take it, made absolute.
+    const char* environment = std::getenv("LV2_PATH");
+    std::string folders = lv2_path_ ? *lv2_path_ : std::string();
+    if (folders.empty() && environment != nullptr)
+        folders = environment;
+    if (!folders.empty()) {
+        LilvNode* path = lilv_new_string(world_, absolute_folders(folders).c_str());
         lilv_world_set_option(world_, LILV_OPTION_LV2_PATH, path);
         lilv_node_free(path);
     }

@@ -4,6 +4,7 @@
 #include "support/paths.hpp"
 
 #include <algorithm>
+#include <filesystem>
 #include <string>
 
 #include <gmock/gmock.h>
@@ -64,6 +65,23 @@ TEST(HostWorld, LooksOnlyWhereItIsToldWhenGivenAPath) {
     } catch (const PluginNotFound& error) {
         EXPECT_THAT(error.what(), HasSubstr("tests/host/lv2"));
     }
+}
+
+// A relative folder, as a user types LV2_PATH=build/lv2: taken from the working directory (lilv
+// itself crashes on one).
+TEST(HostWorld, TakesARelativeFolderFromTheWorkingDirectory) {
+    const std::filesystem::path before = std::filesystem::current_path();
+    std::filesystem::current_path(test::binary_dir() / "tests" / "host");
+    bool found = false;
+    try {
+        const World world("./lv2::");
+        found = world.has_plugin("urn:duet:test:host:needs-unobtainium");
+    } catch (...) {
+        std::filesystem::current_path(before);
+        throw;
+    }
+    std::filesystem::current_path(before);
+    EXPECT_TRUE(found);
 }
 
 } // namespace
