@@ -57,6 +57,9 @@ ArmLinkState ArmLink::derive() const {
         s.partner = PartnerSource::arm_keys;
         s.partner_port = arm->jack_port_name(rob::symbols::keys_out);
     }
+    // A real arm's piano sounds by itself; otherwise the synth sounds the partner.
+    if (s.partner == PartnerSource::chords || s.partner == PartnerSource::arm_keys)
+        s.synth_port = s.partner_port;
     return s;
 }
 
@@ -86,21 +89,14 @@ void ArmLink::apply(const ArmLinkState& wanted) {
             accompanist->set_control(acc::symbols::anticipate, anticipate);
     }
     std::vector<std::string> managed;
-    std::string chords, keys;
     if (host::PluginInstance* accompanist = rehearsal_.accompanist())
-        managed.push_back(chords = accompanist->jack_port_name(acc::symbols::chords_out));
+        managed.push_back(accompanist->jack_port_name(acc::symbols::chords_out));
     if (host::PluginInstance* arm = rehearsal_.robot())
-        managed.push_back(keys = arm->jack_port_name(rob::symbols::keys_out));
+        managed.push_back(arm->jack_port_name(rob::symbols::keys_out));
     if (!rehearsal_.piano_port().empty())
         managed.push_back(rehearsal_.piano_port());
-    if (SynthClient* synth = rehearsal_.synth()) {
-        // What sounds through the synth: the chords, or the arm's keys; a real arm's piano
-        // sounds by itself.
-        const std::string sounds = wanted.partner == PartnerSource::chords     ? chords
-                                   : wanted.partner == PartnerSource::arm_keys ? keys
-                                                                               : std::string();
-        feed(synth->midi_in(), sounds, managed);
-    }
+    if (SynthClient* synth = rehearsal_.synth())
+        feed(synth->midi_in(), wanted.synth_port, managed);
     if (host::PluginInstance* meter = rehearsal_.meter())
         feed(meter->jack_port_name(met::symbols::partner_in), wanted.partner_port, managed);
 }

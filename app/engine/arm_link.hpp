@@ -31,6 +31,7 @@ struct ArmLinkState {
     double lead = 0;          ///< s, what the accompanist is told: required_lead to the ms, or 0
     PartnerSource partner = PartnerSource::chords;
     std::string partner_port; ///< the port heard and measured ("client:port"); empty for none
+    std::string synth_port;   ///< what the synth sounds: partner_port, or none for a real piano
     float late_cues = 0;      ///< cues the arm got with less than the lead it needs
 
     friend bool operator==(const ArmLinkState&, const ArmLinkState&) = default;

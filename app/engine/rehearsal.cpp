@@ -265,10 +265,16 @@ std::vector<jack::Client*> Rehearsal::clients() const {
     return all;
 }
 
-std::vector<std::string> Rehearsal::foreign_midi_outputs() const {
-    std::set<std::string> ours(ignored_.begin(), ignored_.end());
+std::set<std::string> Rehearsal::client_names() const {
+    std::set<std::string> names;
     for (jack::Client* c : clients())
-        ours.insert(c->name());
+        names.insert(c->name());
+    return names;
+}
+
+std::vector<std::string> Rehearsal::foreign_midi_outputs() const {
+    std::set<std::string> ours = client_names();
+    ours.insert(ignored_.begin(), ignored_.end());
     std::vector<std::string> found;
     for (const std::string& name :
          list_ports(observer_->handle(), JACK_DEFAULT_MIDI_TYPE, JackPortIsOutput))
@@ -279,9 +285,7 @@ std::vector<std::string> Rehearsal::foreign_midi_outputs() const {
 }
 
 std::vector<Connection> Rehearsal::connections() const {
-    std::set<std::string> ours;
-    for (jack::Client* c : clients())
-        ours.insert(c->name());
+    const std::set<std::string> ours = client_names();
     std::set<Connection> found;
     jack_client_t* handle = observer_->handle();
     for (const std::string& name : list_ports(handle, nullptr, 0)) {

@@ -144,6 +144,8 @@ private:
     void try_connect(const std::string& source, const std::string& destination);
     void say(const std::string& line) const;
     std::vector<jack::Client*> clients() const;
+    /// The JACK names of clients(): the session's own.
+    std::set<std::string> client_names() const;
     std::filesystem::path resolve(const std::string& path) const;
 
     Session session_;
