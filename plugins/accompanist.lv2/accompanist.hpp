@@ -81,8 +81,9 @@ private:
     bool reset_high_ = false; ///< the reset trigger's level in the last period
     MidiOutput chords_out_;
     MidiOutput cue_out_;
-    /// The engine's cues with their lead (midi::cue_lead): two controllers per chord at most.
-    std::array<midi::MidiEvent, 2 * accompany::Engine::max_events_per_period> stamped_cues_{};
+    /// The engine's cues with their lead (midi::cue_lead): two controllers before each chord,
+    /// and every event of a period could begin one.
+    std::array<midi::MidiEvent, 3 * accompany::Engine::max_events_per_period> stamped_cues_{};
     std::size_t cues_dropped_ = 0;
 };
 

@@ -8,6 +8,7 @@
 #include "engine/take.hpp"
 #include "engine_fixture.hpp"
 #include "jack/midi_player.hpp"
+#include "midi/cue_lead.hpp"
 #include "robot.lv2/robot_uris.hpp"
 #include "score/melody_file.hpp"
 #include "support/eventually.hpp"
@@ -57,7 +58,7 @@ public:
 
 // The arm's required lead to the millisecond above, as the accompanist must be told it.
 float lead_for(const host::PluginInstance& arm) {
-    return static_cast<float>(std::ceil(arm.control(rob::symbols::lead) * 1000.0f - 1e-3f) /
+    return static_cast<float>(midi::cue_lead::milliseconds(arm.control(rob::symbols::lead)) /
                               1000.0);
 }
 
