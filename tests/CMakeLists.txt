@@ -38,6 +38,11 @@ set(DUET_CPU_BOUND_MODULES data model judge robot)
 #   had one): four private servers' takes at once on two cores left every take of some with one.
 # They run one at a time, beside the tests that do neither.
 set(DUET_JACK_EXCLUSIVE duet-jack-exclusive)
+# A second lock, DUET_JACK_TAKES, for the takes compared frame for frame that name every client
+# uniquely (the plugins under jalv): one at a time among themselves, beside the others, the
+# first lock's included. Each plays its take again when it overlapped an xrun. Two locks, not
+# one: the two groups' tests are each about four minutes in a row.
+set(DUET_JACK_TAKES duet-jack-takes)
 # The longest tests carry a COST (about their seconds) so that ctest starts them first, also on a
 # fresh clone that has no timings of its own yet, rather than leaving them for a tail at the end.
 

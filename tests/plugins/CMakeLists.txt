@@ -96,7 +96,7 @@ if(jalv_can_load_the_plugin)
     # labels into separate property arguments.
     add_test(NAME meter_under_jalv COMMAND duet_test_plugins_jalv)
     set_tests_properties(meter_under_jalv PROPERTIES LABELS "integration;plugins;jack" TIMEOUT 120
-                                                      RESOURCE_LOCK ${DUET_JACK_EXCLUSIVE})
+                                                      RESOURCE_LOCK ${DUET_JACK_TAKES})
 
     # The accompanist under jalv, played and recorded through JACK.
     add_executable(duet_test_plugins_accompanist_jalv accompanist_jalv_test.cpp jalv_process.cpp)
@@ -108,7 +108,7 @@ if(jalv_can_load_the_plugin)
                           util duet_warnings GTest::gtest_main)
     add_dependencies(duet_test_plugins_accompanist_jalv duet_lv2_accompanist)
     # A ctest test per case: the four melodies play in real time, each on its own server, side
-    # by side with the other tests but one at a time (DUET_JACK_EXCLUSIVE: they compare a take frame
+    # by side with the other tests but one at a time (DUET_JACK_TAKES: they compare a take frame
     # for frame with the offline engine, and play it again when it had an xrun).
     add_test(NAME accompanist_under_jalv
              COMMAND duet_test_plugins_accompanist_jalv "--gtest_filter=AccompanistUnderJalv.*")
@@ -120,7 +120,7 @@ if(jalv_can_load_the_plugin)
         list(APPEND jalv_cases accompanist_under_jalv_melody_${index})
     endforeach()
     set_tests_properties(${jalv_cases} PROPERTIES LABELS "integration;plugins;jack" TIMEOUT 300
-                                                  COST 60 RESOURCE_LOCK ${DUET_JACK_EXCLUSIVE})
+                                                  COST 60 RESOURCE_LOCK ${DUET_JACK_TAKES})
     # A rehearsal under two jalvs: the accompanist's cues drive the robot on the emulator.
     add_executable(duet_test_plugins_robot_jalv robot_jalv_test.cpp jalv_process.cpp)
     target_include_directories(duet_test_plugins_robot_jalv PRIVATE
@@ -133,5 +133,5 @@ if(jalv_can_load_the_plugin)
     add_dependencies(duet_test_plugins_robot_jalv duet_lv2_accompanist duet_lv2_robot)
     add_test(NAME robot_under_jalv COMMAND duet_test_plugins_robot_jalv)
     set_tests_properties(robot_under_jalv PROPERTIES LABELS "integration;plugins;jack" TIMEOUT 240
-                                                      COST 40 RESOURCE_LOCK ${DUET_JACK_EXCLUSIVE})
+                                                      COST 40 RESOURCE_LOCK ${DUET_JACK_TAKES})
 endif()
