@@ -64,6 +64,9 @@ melodies have) is judged the same way in a second table, against the chords writ
   --recall-weight G
   --hold-weight H
   --change-cost M
+  --song-prior N
+  --song-from S
+  --song-horizon S
   --harmony-model       print the harmony model learnt from the training songs (as the C++
                         initialiser of accompany::HarmonyModel::pop909()) and stop
   --summary-into FILE   also replace the judge's table at the top of FILE (a model report)
@@ -231,7 +234,8 @@ int judge_accompaniment(std::span<char* const> argv) {
     const Args args(argv,
                     {"--pop909", "--songs", "--part", "--limit", "--model", "--robot-lead",
                      "--evidence-weight", "--model-weight", "--recall-weight", "--hold-weight",
-                     "--change-cost", "--summary-into", "--json", "-o", "--output"},
+                     "--change-cost", "--song-prior", "--song-from", "--song-horizon",
+                     "--summary-into", "--json", "-o", "--output"},
                     {"--help", "-h", "--harmony-model"});
     if (args.has("--help") || args.has("-h")) {
         std::fputs(kUsage, stdout);
@@ -280,6 +284,9 @@ int judge_accompaniment(std::span<char* const> argv) {
     tuning.evidence_weight = args.number_or("--evidence-weight", tuning.evidence_weight, 0, 4);
     tuning.model_weight = args.number_or("--model-weight", tuning.model_weight, 0, 4);
     tuning.recall_weight = args.number_or("--recall-weight", tuning.recall_weight, 0, 4);
+    tuning.song_prior = args.number_or("--song-prior", tuning.song_prior, 0, 1e6);
+    tuning.song_from = args.number_or("--song-from", tuning.song_from, 0, 64);
+    tuning.song_horizon = args.number_or("--song-horizon", tuning.song_horizon, 0, 64);
     tuning.hold_weight = args.number_or("--hold-weight", tuning.hold_weight, 0, 1);
     tuning.change_cost = args.number_or("--change-cost", tuning.change_cost, 0, 16);
 
@@ -417,13 +424,15 @@ int judge_accompaniment(std::span<char* const> argv) {
               "melody) is "
            << fixed(statistics.model.chord_tone_share, 3) << ".\n\n"
            << "The chooser's tuning was chosen on the validation part (`--part validation`, "
-              "sweeping `--change-cost`, `--model-weight`, `--recall-weight`, `--hold-weight` "
-              "and `--evidence-weight`, and the bundled tunes beside it), never on the test "
-              "part: evidence weight "
+              "sweeping `--change-cost`, `--model-weight`, `--recall-weight`, `--hold-weight`, "
+              "`--evidence-weight`, `--song-prior`, `--song-from` and `--song-horizon`, and "
+              "the bundled tunes beside it), never on the test part: evidence weight "
            << fixed(tuning.evidence_weight, 2) << ", hold weight " << fixed(tuning.hold_weight, 2)
            << ", model weight β " << fixed(tuning.model_weight, 2) << ", recall weight "
            << fixed(tuning.recall_weight, 2) << ", change cost " << fixed(tuning.change_cost, 3)
-           << ". Strokes and corrections over all songs:\n\n"
+           << ", song prior " << fixed(tuning.song_prior, 0) << " sixteenths, from "
+           << fixed(tuning.song_from, 0) << " to " << fixed(tuning.song_horizon, 0)
+           << " steps ahead. Strokes and corrections over all songs:\n\n"
            << "| engine row | strokes | corrective strokes |\n|---|---:|---:|\n";
     for (std::size_t r = 0; r < engines.size(); ++r)
         report << "| " << rows[r].name << " | " << rows[r].strokes << " | " << rows[r].corrections

@@ -50,6 +50,9 @@ ChordChooser::ChordChooser(const ChooserTuning& tuning, const HarmonyModel& harm
     tuning_.change_cost = finite_in(tuning.change_cost, d.change_cost, 0.0, 16.0);
     tuning_.recall_weight = finite_in(tuning.recall_weight, d.recall_weight, 0.0, 4.0);
     tuning_.hold_weight = finite_in(tuning.hold_weight, d.hold_weight, 0.0, 1.0);
+    tuning_.song_prior = finite_in(tuning.song_prior, d.song_prior, 0.0, 1.0e6);
+    tuning_.song_horizon = finite_in(tuning.song_horizon, d.song_horizon, 0.0, 64.0);
+    tuning_.song_from = finite_in(tuning.song_from, d.song_from, 0.0, 64.0);
     harmony_.chord_tone_share = finite_in(harmony.chord_tone_share, 0.7, 0.25, 0.99);
     const double a = harmony_.chord_tone_share;
     emit_in_ = std::pow(a / 3.0, tuning_.evidence_weight);
@@ -79,6 +82,8 @@ void ChordChooser::reset() noexcept {
     expected_next_.reset();
     mismatches_ = 0;
     last_heard_ = music::kRest;
+    song_pcs_.fill(0.0);
+    song_count_ = 0.0;
 }
 
 void ChordChooser::expect_next_bar(const std::optional<music::BarTokens>& tokens) noexcept {
@@ -134,6 +139,10 @@ void ChordChooser::hear(music::Token token) noexcept {
     heard_ = true;
     observe(belief_, token, token == last_heard_);
     last_heard_ = token;
+    if (token != music::kRest) {
+        song_pcs_[static_cast<std::size_t>(music::pitch_class(token))] += 1.0;
+        song_count_ += 1.0;
+    }
     if (expected_ && (*expected_)[static_cast<std::size_t>(step_)] != token &&
         ++mismatches_ > kRecallMismatches)
         expected_.reset();
@@ -163,22 +172,46 @@ model::ChordProbabilities ChordChooser::forecast(int ahead,
 }
 
 std::array<double, music::kChordCount>
-ChordChooser::expected_fit(const model::ChordProbabilities& p) const noexcept {
+ChordChooser::expected_fit(const model::ChordProbabilities& p, int ahead) const noexcept {
     const double a = harmony_.chord_tone_share;
+    // How likely each pitch class is among the chord tones, and among the other tones, of the
+    // chord that sounds: evenly spread, or moved towards the song's histogram as it is heard and
+    // as the choice looks further ahead.
+    std::array<double, 12> w{};
+    const double span = tuning_.song_horizon - tuning_.song_from;
+    const double far = span > 0.0 ? std::clamp((double(ahead) - tuning_.song_from) / span, 0.0, 1.0)
+                                  : (double(ahead) >= tuning_.song_from ? 1.0 : 0.0);
+    const double eta = tuning_.song_prior > 0.0 && song_count_ > 0.0
+                           ? far * song_count_ / (song_count_ + tuning_.song_prior)
+                           : 0.0;
+    for (std::size_t pc = 0; pc < 12; ++pc)
+        w[pc] = (1.0 - eta) / 12.0 + (eta > 0.0 ? eta * song_pcs_[pc] / song_count_ : 0.0);
     std::array<double, kChords> fit{};
-    for (std::size_t c = 0; c < kChords; ++c)
-        for (std::size_t t = 0; t < kChords; ++t) {
-            const double shared = std::popcount(music::pitch_class_mask(music::kAllChords[c]) &
-                                                music::pitch_class_mask(music::kAllChords[t]));
-            fit[c] += double(p[t]) * (a * shared / 3.0 + (1.0 - a) * (3.0 - shared) / 9.0);
+    for (std::size_t t = 0; t < kChords; ++t) {
+        const unsigned tones = music::pitch_class_mask(music::kAllChords[t]);
+        double in = 0.0;
+        for (std::size_t pc = 0; pc < 12; ++pc)
+            if ((tones >> pc) & 1U)
+                in += w[pc];
+        const double out = 1.0 - in;
+        for (std::size_t c = 0; c < kChords; ++c) {
+            const unsigned mask = music::pitch_class_mask(music::kAllChords[c]);
+            double share = 0.0;
+            for (std::size_t pc = 0; pc < 12; ++pc)
+                if ((mask >> pc) & 1U)
+                    share += (tones >> pc) & 1U ? a * w[pc] / std::max(in, 1e-12)
+                                                : (1.0 - a) * w[pc] / std::max(out, 1e-12);
+            fit[c] += double(p[t]) * share;
         }
+    }
     return fit;
 }
 
 music::Chord ChordChooser::choose(std::optional<music::Chord> sounding, int ahead,
                                   const model::ChordProbabilities* next_bar_prior,
                                   music::Token also) const noexcept {
-    const std::array<double, kChords> fit = expected_fit(forecast(ahead, next_bar_prior, also));
+    const std::array<double, kChords> fit =
+        expected_fit(forecast(ahead, next_bar_prior, also), ahead);
     // Ties go to the lower index (the order of music::kAllChords).
     const std::size_t best =
         static_cast<std::size_t>(std::max_element(fit.begin(), fit.end()) - fit.begin());

@@ -28,6 +28,18 @@ struct ChooserTuning {
     /// The exponent on each sixteenth of a recalled passage (expect_next_bar), heard ahead as
     /// soft evidence for the half bar a choice is for (0: recall is not heard).
     double recall_weight = 1.5;
+    /// How the melody's own pitch classes weigh in the expected fit of a choice made ahead:
+    /// which chord tone, and which other tone, the melody plays under a chord. After n heard
+    /// sixteenths of the phrase the song's histogram has weight n / (n + song_prior), times a
+    /// ramp from 0 at song_from steps ahead to 1 at song_horizon, against an even spread over
+    /// the twelve (song_prior 0: not heard). Far ahead, where the forecast is unsure, this
+    /// prefers the chords whose tones the melody plays most (the tonic's, in most songs); a
+    /// choice for the next step or the one after is made from what was just heard alone. At the
+    /// robot's lead it lifts note-in-chord by 3 points on POP909 validation songs and leaves the
+    /// synth's lead 0 as it was (docs/model-report.md).
+    double song_prior = 32.0;
+    double song_from = 2.0;
+    double song_horizon = 16.0;
 };
 
 /// Chooses the chord to strike from what has been heard, sixteenth by sixteenth: the forward
@@ -43,7 +55,9 @@ struct ChooserTuning {
 /// melody sixteenths expected to be its chord tones if c' sounded. Where the forecast is unsure
 /// this prefers the chord that shares most notes with the likely ones, and the chord sounding now
 /// is kept unless another beats it by change_cost sixteenths over the chord's expected remaining
-/// duration (from the harmony model's change probabilities).
+/// duration (from the harmony model's change probabilities). For a choice made ahead, the share
+/// of each pitch class among a chord's tones and among the others moves towards the melody's
+/// own histogram (song_prior, song_horizon).
 ///
 /// Fixed-size state: nothing allocates, locks or throws.
 class ChordChooser {
@@ -78,7 +92,7 @@ public:
              music::Token also = music::kRest) const noexcept;
     /// The expected fit of each chord under a distribution.
     [[nodiscard]] std::array<double, music::kChordCount>
-    expected_fit(const model::ChordProbabilities& p) const noexcept;
+    expected_fit(const model::ChordProbabilities& p, int ahead = 0) const noexcept;
     /// The chord to strike `ahead` steps from now, with `sounding` the chord that sounds then.
     [[nodiscard]] music::Chord choose(std::optional<music::Chord> sounding, int ahead = 0,
                                       const model::ChordProbabilities* next_bar_prior = nullptr,
@@ -107,6 +121,8 @@ private:
     /// The expected sixteenths a chord struck on each step sounds before the harmony changes.
     std::array<double, music::kStepsPerBar> remaining_{};
     Belief belief_{};
+    std::array<double, 12> song_pcs_{}; ///< melody sixteenths heard, by pitch class
+    double song_count_ = 0.0;
     int step_ = 0;
     bool heard_ = false;
 };

@@ -507,7 +507,13 @@ music::Chord Engine::stroke_chord(std::size_t index) const noexcept {
 void Engine::commit_stroke(std::size_t index, std::int64_t frame) noexcept {
     PlannedStroke& s = strokes_[index];
     s.committed = true;
-    const music::Chord chord = stroke_chord(index);
+    const std::int64_t lead = frame_at(settings_.lead);
+    const std::int64_t sound = std::max(frame_at(tracker_.time_of(s.beats)), frame + lead);
+    music::Chord chord = stroke_chord(index);
+    // The arm is given `lead` for a stroke and the switch to its chord (its required lead): a
+    // stroke that sounds sooner after the one before keeps that one's chord.
+    if (holding_ && held_chord_ && chord != *held_chord_ && sound - held_sound_ < lead)
+        chord = *held_chord_;
     if (s.correction && holding_ && held_chord_ == chord)
         return; // what was heard since no longer calls for it
     if (holding_ && held_chord_ && *held_chord_ != chord && index > 0)
@@ -516,8 +522,6 @@ void Engine::commit_stroke(std::size_t index, std::int64_t frame) noexcept {
         ++corrections_total_;
     const std::array<std::uint8_t, 3> keys =
         chord == next_.chord ? next_.keys : voiced(chord, settings_.octave, next_.key);
-    const std::int64_t lead = frame_at(settings_.lead);
-    const std::int64_t sound = std::max(frame_at(tracker_.time_of(s.beats)), frame + lead);
     // Until the next stroke is committed, the notes last to the next stroke's step, or the bar's
     // end, minus the release gap.
     const double next_beats =
@@ -538,6 +542,7 @@ void Engine::commit_stroke(std::size_t index, std::int64_t frame) noexcept {
     }
     held_keys_ = keys;
     held_channel_ = channel;
+    held_sound_ = sound;
     holding_ = true;
     held_chord_ = chord;
     if (strokes_bar_ == bar_)

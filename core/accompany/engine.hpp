@@ -237,6 +237,7 @@ private:
     std::array<std::uint8_t, 3> held_keys_{};
     bool holding_ = false;
     std::uint8_t held_channel_ = 0;
+    std::int64_t held_sound_ = 0; ///< the frame it sounds at
 };
 
 } // namespace duet::accompany

@@ -26,6 +26,7 @@ void TempoTracker::start(double time, double prior_bpm, int beats_per_bar,
     reference_beats_ = std::isfinite(position) ? position : 0.0;
     reference_time_ = started_ ? time : 0.0;
     period_ = 60.0 / bpm;
+    prior_period_ = period_;
     const double range = std::max(1.0, tuning_.tempo_range);
     min_period_ = std::max(60.0 / tuning_.max_bpm, period_ / range);
     max_period_ = std::min(60.0 / tuning_.min_bpm, period_ * range);
@@ -273,6 +274,11 @@ bool TempoTracker::recover() noexcept {
     if (!found || best.unexplained > std::max(1, fast) ||
         !(best.cost + tuning_.switch_margin < filter_cost))
         return false;
+    // Nor is it a change of tempo unless it beats the same tempo re-fitted by as much: the
+    // filter cannot place a syncopation, the hypotheses can.
+    Fit same;
+    if (fit(anchor, period_, same) && !(best.cost + tuning_.switch_margin < same.cost))
+        return false;
     set_state({best.position, best.time, best.period, best.p_aa, best.p_at, best.p_tt});
     for (std::size_t age = 0; age < anchor; ++age) {
         Onset& o = recent(age);
@@ -298,7 +304,17 @@ bool TempoTracker::fit(std::size_t anchor, double period, Fit& out) const noexce
     ys[points++] = a.time;
     for (std::size_t age = anchor; age-- > 0;) {
         const Onset& o = recent(age);
-        const double x = std::round(2.0 * (a.position + (o.time - a.time) / period)) / 2.0;
+        const double raw = a.position + (o.time - a.time) / period;
+        double x = std::round(2.0 * raw) / 2.0;
+        // Or a sixteenth (a syncopation), when that is cheaper at its cost.
+        double sixteenth = 0.0;
+        const double xq = std::round(4.0 * raw) / 4.0;
+        const double eh = (raw - x) * period, eq = (raw - xq) * period;
+        if (xq != x && xq > previous &&
+            eq * eq / sigma2 + tuning_.sixteenth_cost < eh * eh / sigma2) {
+            x = xq;
+            sixteenth = tuning_.sixteenth_cost;
+        }
         if (!(x > previous)) {
             out.positions[age] = kNaN;
             cost += tuning_.unexplained_cost;
@@ -306,7 +322,7 @@ bool TempoTracker::fit(std::size_t anchor, double period, Fit& out) const noexce
             continue;
         }
         out.positions[age] = x;
-        cost += placement_cost(x, x - previous);
+        cost += sixteenth > 0.0 ? sixteenth : placement_cost(x, x - previous);
         previous = x;
         n += 1.0;
         sx += x;
@@ -333,7 +349,9 @@ bool TempoTracker::fit(std::size_t anchor, double period, Fit& out) const noexce
         sse += e * e;
     }
     const double change = std::log(slope / period_);
-    out.cost = cost + sse / sigma2 + tuning_.tempo_change_cost * change * change;
+    const double from_prior = std::log(slope / prior_period_);
+    out.cost = cost + sse / sigma2 + tuning_.tempo_change_cost * change * change +
+               tuning_.tempo_prior_cost * from_prior * from_prior;
     const double last = xs[points - 1];
     out.position = last;
     out.time = my + slope * (last - mx);
@@ -359,6 +377,10 @@ double TempoTracker::held_bar_line(double time, double raw, double normal) const
         raw - reference_beats_ < 1.5)
         return kNaN;
     if (!std::isnan(normal) && bar_line(normal))
+        return kNaN;
+    // A fermata interrupts a steady pulse: the two notes before the held one last alike. After
+    // an uneven rhythm a note held over the bar line is the tie of a syncopation (pop melodies).
+    if (count_ < 3 || std::abs((before.time - recent(2).time) - ioi) > tuning_.hold_pulse * ioi)
         return kNaN;
     const double bar = static_cast<double>(beats_per_bar_);
     const double line = bar * std::floor((raw - 0.5) / bar);

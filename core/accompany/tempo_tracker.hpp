@@ -31,9 +31,14 @@ struct TempoTrackerTuning {
     int hypotheses = 61;            ///< ... this many, evenly spaced in log period
     double half_beat_cost = 3.0;    ///< cost of placing an onset on a half beat (a sixth of it
                                     ///< when it is an eighth after an onset) ...
+    double sixteenth_cost = 3.0;    ///< ... or, in a hypothesis, on a sixteenth, where that
+                                    ///< is cheaper than its half beat ...
     double empty_beat_cost = 1.0;   ///< ... per beat it leaves without an onset between two
     double unexplained_cost = 9.0;  ///< cost of an onset skipped (by a hypothesis or the filter)
     double tempo_change_cost = 8.0; ///< cost per squared log ratio of the new period to the old
+    double tempo_prior_cost = 30.0; ///< ... and to the musician's (start()'s prior): 2.0 for a
+                                    ///< change of 30 %, 14 for twice the tempo (20 let syncopated
+                                    ///< bars double it, 40 lost a 30 % slow-down)
     double switch_margin = 3.0;     ///< a hypothesis must beat the filter's own cost by this much
     // An ambiguous placement after a long note (the multi-hypothesis over its position).
     double fork_after = 1.25;    ///< beats since the reference past which an onset may be ...
@@ -43,6 +48,7 @@ struct TempoTrackerTuning {
     double fork_margin = 2.0;    ///< ... when it explains them all this much more cheaply
     // Fermata: a note held much longer than the one before it, across a bar line.
     double hold_ratio = 1.75; ///< gap / previous inter-onset interval that makes a held note
+    double hold_pulse = 0.1;  ///< ... after two notes alike within this share (a steady pulse)
 };
 
 /// Follows the human's beat from note onsets alone (no score), with a two-state Kalman filter on
@@ -90,7 +96,19 @@ struct TempoTrackerTuning {
 /// from the anchor keeps the bar: the chords come back on the human's downbeats, not on a beat
 /// beside them. The half-beat cost is what tells a quarter note at 77 BPM from a dotted rhythm at
 /// 110 (1.43 beats of 110 is nearly 1.5), the empty-beat cost what tells it from half notes at
-/// 154, and the tempo-change cost keeps the tempo where nothing tells.
+/// 154, and the tempo-change cost keeps the tempo where nothing tells. Pop melodies syncopate by
+/// sixteenths (a note on the last sixteenth of a beat, tied over), which the filter skips or
+/// takes for offbeats, so they look like misses. Three rules keep such a melody, played steadily,
+/// from being re-fitted to another tempo (it was: a bar of quarter, quarter, dotted eighth from
+/// its last sixteenth, quarter at 96 BPM ended at 192): a hypothesis may place an onset on a
+/// sixteenth at sixteenth_cost, where that is cheaper than its half beat; the best hypothesis
+/// must also beat the current tempo re-fitted (the filter cannot place a syncopation, a
+/// hypothesis can) by switch_margin; and a tempo away from the musician's costs
+/// tempo_prior_cost · ln²(new / prior), which keeps the octave errors (twice or half the tempo)
+/// of beat tracking out. On 25 POP909 validation songs this took the re-fits from 348 in 72
+/// phrases, which lost 4 % of the bars' chords, to about 90 (docs/accompanist.md). The filter's own
+/// skipped onsets keep unexplained_cost: made as cheap near a sixteenth, they hid the drift of
+/// jingle bells' quarter notes.
 ///
 /// The placement itself can be ambiguous: under a drifting tempo the filter lags, and a dotted
 /// quarter after a quarter note came 1.76 predicted beats later, nearer the bar line (a half note)
@@ -105,11 +123,13 @@ struct TempoTrackerTuning {
 /// strokes committed meanwhile stay where they were committed.
 ///
 /// A fermata (a note held much longer than written, then the tempo resumes) cannot be told from
-/// a long note by timing alone. One place is clear: a note from a beat held across a bar line,
-/// at least hold_ratio times as long as the note before it, with the next onset not on a bar line
-/// by the prediction: the next onset is taken for that bar line (the held note's end) and only
+/// a long note by timing alone. One place is clear: after a steady pulse (the two notes before
+/// it alike within hold_pulse), a note from a beat held across a bar line, at least hold_ratio
+/// times as long as the note before it, with the next onset not on a bar line by the
+/// prediction: the next onset is taken for that bar line (the held note's end) and only
 /// the phase is reset; the period, which the hold says nothing about, stays. A hold elsewhere in
-/// the bar is taken as the long note it looks like.
+/// the bar is taken as the long note it looks like, and so is one after an uneven rhythm: there
+/// it is the tie of a syncopation far more often than a fermata.
 ///
 /// The tempo is kept within tempo_range around the prior (the musician set it), so a misplaced
 /// onset cannot make it run away, and within min_bpm..max_bpm.
@@ -235,6 +255,7 @@ private:
     double reference_time_ = 0.0;  ///< a
     double period_ = 60.0 / 90.0;  ///< T
     double min_period_ = 0.2, max_period_ = 2.0;
+    double prior_period_ = 60.0 / 90.0; ///< the musician's tempo, given to start()
     int beats_per_bar_ = 4;
     // Covariance of (a, T).
     double p_aa_ = 0.0, p_at_ = 0.0, p_tt_ = 0.0;

@@ -149,13 +149,17 @@ struct DownbeatFit {
     float late_cues = 0.0f;
 };
 
-// The default session on a private jackd, its player drifting by ±`drift` over 8 bars with
-// `jitter` s of onset jitter: the player → the accompanist → the arm in simulation, whose keys
-// are what the human hears and what the take records as the partner. For each bar whose written
-// downbeat has a melody note, the arm's stroke nearest the human's downbeat (TG = t_human − t_arm
-// at the heavy beat).
-DownbeatFit play_default_session(ArmLinkTest& t, double drift, double jitter) {
-    const score::Melody written = score::load_melody(default_demo_melody());
+/// One take of the default session, and whether it overlapped an xrun or a late event (JACK keeps
+/// time sample-accurately only in periods without one).
+struct DefaultSessionTake {
+    RecordedTake take;
+    float late_cues = 0.0f;
+    double bar = 0.0;
+    std::size_t xruns = 0, late_events = 0; ///< during the take
+    bool clean = false;
+};
+
+DefaultSessionTake take_default_session(ArmLinkTest& t, double drift, double jitter) {
     Session session = demo_session(default_demo_melody(), t.suffix);
     session.player.drift = drift;
     session.player.jitter = jitter;
@@ -167,17 +171,36 @@ DownbeatFit play_default_session(ArmLinkTest& t, double drift, double jitter) {
         return rehearsal.accompanist()->pending_control_changes() == 0 &&
                rehearsal.robot()->pending_control_changes() == 0;
     }));
-    const jack_nframes_t start = rehearsal.start_player(0.5);
     jack::MidiPlayer& player = *rehearsal.player();
+    const std::size_t xruns = player.client().xruns();
+    const std::size_t late = player.late_events();
+    const jack_nframes_t start = rehearsal.start_player(0.5);
     EXPECT_TRUE(
         eventually([&] { return player.start_frame() == start && player.finished(); }, 180s));
-    const double bar = rehearsal.bar_seconds();
-    std::this_thread::sleep_for(std::chrono::duration<double>(2.0 * bar)); // the last chord
-    const RecordedTake take = recorder.take(start);
-    EXPECT_EQ(take.partner, "the arm's keys");
-    EXPECT_EQ(take.partner_source, t.keys_out());
+    DefaultSessionTake out;
+    out.bar = rehearsal.bar_seconds();
+    std::this_thread::sleep_for(std::chrono::duration<double>(2.0 * out.bar)); // the last chord
+    out.take = recorder.take(start);
+    out.late_cues = rehearsal.robot()->control(rob::symbols::late_cues);
+    out.xruns = player.client().xruns() - xruns;
+    out.late_events = player.late_events() - late;
+    out.clean = out.xruns == 0 && out.late_events == 0;
+    EXPECT_EQ(out.take.partner, "the arm's keys");
+    EXPECT_EQ(out.take.partner_source, t.keys_out());
+    return out;
+}
+
+// The default session on a private jackd, its player drifting by ±`drift` over 8 bars with
+// `jitter` s of onset jitter: the player → the accompanist → the arm in simulation, whose keys
+// are what the human hears and what the take records as the partner. For each bar whose written
+// downbeat has a melody note, the arm's stroke nearest the human's downbeat (TG = t_human − t_arm
+// at the heavy beat).
+DownbeatFit measure_downbeats(const DefaultSessionTake& played, double drift, double jitter) {
+    const score::Melody written = score::load_melody(default_demo_melody());
+    const RecordedTake& take = played.take;
+    const double bar = played.bar;
     DownbeatFit fit;
-    fit.late_cues = rehearsal.robot()->control(rob::symbols::late_cues);
+    fit.late_cues = played.late_cues;
     if (take.melody.size() != written.notes.size()) {
         ADD_FAILURE() << take.melody.size() << " melody notes recorded of " << written.notes.size();
         return fit;
@@ -217,13 +240,34 @@ DownbeatFit play_default_session(ArmLinkTest& t, double drift, double jitter) {
     return fit;
 }
 
+/// The default session played and measured; a take that overlapped an xrun or a late event (a
+/// loaded machine stalling the dummy driver: the take then measures the machine, not the arm)
+/// and missed what `holds` asks is played again, at most three times in all.
+template <typename Holds>
+DownbeatFit play_default_session(ArmLinkTest& t, double drift, double jitter, Holds holds) {
+    constexpr int attempts = 3;
+    DownbeatFit fit;
+    for (int attempt = 0; attempt < attempts; ++attempt) {
+        const DefaultSessionTake played = take_default_session(t, drift, jitter);
+        fit = measure_downbeats(played, drift, jitter);
+        if (holds(fit) || played.clean)
+            return fit;
+        std::printf("take %d overlapped %zu xruns and %zu late events and missed: played again\n",
+                    attempt + 1, played.xruns, played.late_events);
+    }
+    return fit;
+}
+
 // As the demo plays (±4 %, 12 ms): every downbeat within a quarter beat, near the player's own
 // jitter, on the arm's required lead with no cue late.
 TEST_F(ArmLinkTest, TheDefaultSessionsArmLandsOnTheHumansDownbeats) {
-    const DownbeatFit fit = play_default_session(*this, 0.04, 0.012);
+    // 27–29 ms measured; the margin is for a loaded machine delaying the arm's thread.
+    const auto holds = [](const DownbeatFit& f) {
+        return f.downbeats > 8 && f.struck == f.downbeats && f.mean < 0.045 && f.late_cues == 0.0f;
+    };
+    const DownbeatFit fit = play_default_session(*this, 0.04, 0.012, holds);
     ASSERT_GT(fit.downbeats, 8);
     EXPECT_EQ(fit.struck, fit.downbeats);
-    // 27–29 ms measured; the margin is for a loaded machine delaying the arm's thread.
     EXPECT_LT(fit.mean, 0.045);
     EXPECT_EQ(fit.late_cues, 0.0f);
 }
@@ -232,7 +276,11 @@ TEST_F(ArmLinkTest, TheDefaultSessionsArmLandsOnTheHumansDownbeats) {
 // follow such a swing on time (docs/lead-and-partner.md gives the figures), but the arm keeps the
 // beat: no downbeat is struck on another beat, and no cue is late.
 TEST_F(ArmLinkTest, UnderAStrongDriftTheArmKeepsTheBeat) {
-    const DownbeatFit fit = play_default_session(*this, 0.2, 0.015);
+    const auto holds = [](const DownbeatFit& f) {
+        return f.downbeats > 8 && f.within_half == f.downbeats && f.struck >= f.downbeats * 3 / 4 &&
+               f.mean < 0.12 && f.late_cues == 0.0f;
+    };
+    const DownbeatFit fit = play_default_session(*this, 0.2, 0.015, holds);
     ASSERT_GT(fit.downbeats, 8);
     EXPECT_EQ(fit.within_half, fit.downbeats);
     EXPECT_GE(fit.struck, fit.downbeats * 3 / 4);

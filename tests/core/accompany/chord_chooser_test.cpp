@@ -71,6 +71,41 @@ TEST(ChordChooser, WhenUnsureChoosesTheChordSharingMostWithTheLikelyOnes) {
     EXPECT_EQ(chooser.choose(std::nullopt), Chord::Am); // not the argmax, C
 }
 
+TEST(ChordChooser, FarAheadTheMelodysOwnPitchClassesWeighIn) {
+    // 16 sixteenths of C heard: with song_prior 32 the song's histogram weighs 16 / 48 = 1/3 far
+    // ahead, so w(C) = (2/3) / 12 + 1/3 = 7/18 and every other class 1/18. Under G (G B D, whose
+    // tones weigh 3/18, the others 15/18) a C chord scores α w(G) / (3/18) for G plus
+    // (1 - α) (w(C) + w(E)) / (15/18) for C and E: 0.7 / 3 + 0.3 · 8/15 = 0.39333, where an even
+    // spread gives 0.7 / 3 + 0.3 · 2/9 = 0.3. A choice for the next step is unchanged.
+    ChordChooser chooser(ChooserTuning{}, bar_changes(0.0));
+    for (int step = 0; step < music::kStepsPerBar; ++step) {
+        chooser.enter(step);
+        chooser.hear(token(0));
+    }
+    const auto g = only({{Chord::G, 1.0f}});
+    EXPECT_NEAR(chooser.expected_fit(g, 16)[at(Chord::C)], 0.7 / 3 + 0.3 * 8 / 15, 1e-6);
+    EXPECT_NEAR(chooser.expected_fit(g, 40)[at(Chord::C)], 0.7 / 3 + 0.3 * 8 / 15, 1e-6);
+    EXPECT_NEAR(chooser.expected_fit(g, 1)[at(Chord::C)], 0.3, 1e-6);
+    // Halfway along the ramp (2 to 16 steps), half the weight: w(C) = (5/6)/12 + 1/6 = 0.236111.
+    const double w_c = (5.0 / 6.0) / 12.0 + 1.0 / 6.0, w_other = (5.0 / 6.0) / 12.0;
+    EXPECT_NEAR(chooser.expected_fit(g, 9)[at(Chord::C)],
+                0.7 / 3 + 0.3 * (w_c + w_other) / (1.0 - 3 * w_other), 1e-6);
+    // The chord's own tones stay at α in all: G under G.
+    EXPECT_NEAR(chooser.expected_fit(g, 16)[at(Chord::G)], 0.7, 1e-6);
+
+    // A new phrase forgets the song; song_prior 0 never hears it.
+    chooser.reset();
+    EXPECT_NEAR(chooser.expected_fit(g, 16)[at(Chord::C)], 0.3, 1e-6);
+    ChooserTuning deaf;
+    deaf.song_prior = 0.0;
+    ChordChooser plain(deaf, bar_changes(0.0));
+    for (int step = 0; step < music::kStepsPerBar; ++step) {
+        plain.enter(step);
+        plain.hear(token(0));
+    }
+    EXPECT_NEAR(plain.expected_fit(g, 16)[at(Chord::C)], 0.3, 1e-6);
+}
+
 TEST(ChordChooser, AChangeMustPayForItselfOverWhatIsLeftOfTheChord) {
     // With changes only at the bar line, a chord struck there sounds 16 sixteenths: a change
     // costing c sixteenths must win c / 16 of expected fit. C is 0.04 behind Am, F 0.08 behind.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -101,6 +102,41 @@ TEST(TempoTracker, AFermataAcrossTheBarLineResumesOnIt) {
     EXPECT_EQ(t.holds(), 1);
     EXPECT_DOUBLE_EQ(t.observe(6.0), 5.0);
     EXPECT_NEAR(t.bpm(), 60.0, 0.5);
+}
+
+TEST(TempoTracker, ANoteTiedOverTheBarLineAfterAnUnevenRhythmIsNoFermata) {
+    // At 60 BPM: a dotted quarter, an eighth, then beat 3 held three beats to beat 2 of bar 2 (a
+    // syncopation's tie, as pop melodies have). The next onset stays on beat 2.
+    TempoTracker t;
+    t.start(0.0, 60.0);
+    t.observe(1.5);
+    EXPECT_DOUBLE_EQ(t.observe(2.0), 2.0);
+    EXPECT_DOUBLE_EQ(t.observe(5.0), 5.0);
+    EXPECT_EQ(t.holds(), 0);
+}
+
+TEST(TempoTracker, ASteadySyncopatedMelodyIsNeverReFitted) {
+    // Pop bars at 96 BPM, each played steadily for 16 bars. Their sixteenths fall between the
+    // filter's grid positions: the tempo hypotheses must not find another tempo for them (the
+    // first ended at 192 BPM, the last half a beat off, before the rules of docs/accompanist.md).
+    const double beat = 60.0 / 96.0;
+    const std::vector<std::vector<double>> bars = {
+        {0.0, 1.0, 1.75, 2.5, 3.0},      // quarter, quarter, dotted eighth from the last sixteenth
+        {0.0, 1.0, 1.5, 2.0, 2.75, 3.5}, // eighths and a tie from the last sixteenth of beat 3
+        {0.0, 0.75, 1.0, 2.0, 2.75, 3.0}, {0.0, 1.0, 2.0, 2.75, 3.5},
+        {0.0, 0.75, 1.5, 2.0, 2.75, 3.5}, // 3-3-2 in sixteenths, twice
+    };
+    for (const std::vector<double>& bar : bars) {
+        TempoTracker t;
+        t.start(0.0, 96.0);
+        for (int b = 0; b < 16; ++b)
+            for (const double p : bar)
+                if (b > 0 || p > 0.0)
+                    t.observe((4.0 * b + p) * beat);
+        EXPECT_EQ(t.recoveries(), 0) << "bar starting " << bar[1] << ", " << bar[2];
+        EXPECT_NEAR(t.time_of(64.0), 64.0 * beat, 0.01) << "bar starting " << bar[1];
+        EXPECT_NEAR(t.bpm(), 96.0, 0.5);
+    }
 }
 
 TEST(TempoTracker, AHalfNoteOnBeatThreeIsNoFermata) {
