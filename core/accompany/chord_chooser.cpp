@@ -1,7 +1,6 @@
 #include "accompany/chord_chooser.hpp"
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
 
 namespace duet::accompany {

@@ -156,7 +156,7 @@ struct DefaultSessionTake {
     float late_cues = 0.0f;
     double bar = 0.0;
     std::size_t xruns = 0, late_events = 0; ///< during the take
-    bool clean = false;
+    [[nodiscard]] bool clean() const { return xruns == 0 && late_events == 0; }
 };
 
 DefaultSessionTake take_default_session(ArmLinkTest& t, double drift, double jitter) {
@@ -184,7 +184,6 @@ DefaultSessionTake take_default_session(ArmLinkTest& t, double drift, double jit
     out.late_cues = rehearsal.robot()->control(rob::symbols::late_cues);
     out.xruns = player.client().xruns() - xruns;
     out.late_events = player.late_events() - late;
-    out.clean = out.xruns == 0 && out.late_events == 0;
     EXPECT_EQ(out.take.partner, "the arm's keys");
     EXPECT_EQ(out.take.partner_source, t.keys_out());
     return out;
@@ -250,7 +249,7 @@ DownbeatFit play_default_session(ArmLinkTest& t, double drift, double jitter, Ho
     for (int attempt = 0; attempt < attempts; ++attempt) {
         const DefaultSessionTake played = take_default_session(t, drift, jitter);
         fit = measure_downbeats(played, drift, jitter);
-        if (holds(fit) || played.clean)
+        if (holds(fit) || played.clean())
             return fit;
         std::printf("take %d overlapped %zu xruns and %zu late events and missed: played again\n",
                     attempt + 1, played.xruns, played.late_events);
