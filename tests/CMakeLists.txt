@@ -10,6 +10,15 @@ endif()
 # Shared test support (the private JACK server fixture and helpers).
 add_subdirectory(support)
 
+# The test executables build as unity builds too (eight files to a unit): the files of one
+# executable instantiate the same GoogleTest, Eigen, Qt and JSON templates, which a unit compiles
+# once. Test files keep their file-local helpers in a namespace named after the file, or give them
+# names of their own, so that no two files of one executable define the same name.
+if(DUET_UNITY_BUILD)
+    set(CMAKE_UNITY_BUILD ON)
+    set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+endif()
+
 # One precompiled header for the core modules' test executables (GoogleTest, GoogleMock, Eigen and
 # the standard headers they all include), compiled once and reused by each. A reused header needs
 # the same flags and definitions: the core modules' tests all link duet_core and nothing that adds

@@ -314,8 +314,8 @@ int evaluate_models(std::span<char* const> raw) {
                                       return template_model->predict(e.melody, e.previous_chord);
                                   }});
             for (const auto& [name, lstm] : lstms)
-                predictors.push_back({name, [lstm](const data::Example& e) {
-                                          return lstm->predict(e.melody, e.previous_chord);
+                predictors.push_back({name, [model = lstm](const data::Example& e) {
+                                          return model->predict(e.melody, e.previous_chord);
                                       }});
             const std::string split_name = kSplits[static_cast<std::size_t>(split)];
             const std::string task_name = kTasks[static_cast<std::size_t>(task)];

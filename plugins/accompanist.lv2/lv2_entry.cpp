@@ -28,6 +28,6 @@ constexpr LV2_Descriptor descriptor = Lv2Adapter<Accompanist, create>::descripto
 } // namespace
 } // namespace duet::plugins::accompanist
 
-extern "C" LV2_SYMBOL_EXPORT const LV2_Descriptor* lv2_descriptor(std::uint32_t index) {
+LV2_SYMBOL_EXPORT const LV2_Descriptor* lv2_descriptor(std::uint32_t index) {
     return index == 0 ? &duet::plugins::accompanist::descriptor : nullptr;
 }

@@ -29,6 +29,6 @@ constexpr LV2_Descriptor descriptor = Lv2Adapter<Meter, create>::descriptor(uris
 } // namespace
 } // namespace duet::plugins::meter
 
-extern "C" LV2_SYMBOL_EXPORT const LV2_Descriptor* lv2_descriptor(std::uint32_t index) {
+LV2_SYMBOL_EXPORT const LV2_Descriptor* lv2_descriptor(std::uint32_t index) {
     return index == 0 ? &duet::plugins::meter::descriptor : nullptr;
 }

@@ -37,6 +37,6 @@ constexpr LV2_Descriptor descriptor = Lv2Adapter<RobotOutput, create>::descripto
 } // namespace
 } // namespace duet::plugins::robot
 
-extern "C" LV2_SYMBOL_EXPORT const LV2_Descriptor* lv2_descriptor(std::uint32_t index) {
+LV2_SYMBOL_EXPORT const LV2_Descriptor* lv2_descriptor(std::uint32_t index) {
     return index == 0 ? &duet::plugins::robot::descriptor : nullptr;
 }

@@ -15,7 +15,7 @@ using test::perform;
 using test::quarter_notes;
 using test::stroke_frames;
 
-constexpr double kRate = 48000.0;
+using test::kRate;
 
 // The paper's rule: the bar's chord on every stroke (the hand-worked answers below are its).
 Settings template_settings(double bpm = 120.0) {

@@ -12,7 +12,7 @@
 namespace duet::accompany {
 namespace {
 
-constexpr double kRate = 48000.0;
+using test::kRate;
 
 /// 16 bars of quarter notes up and down the C major scale, at 100 BPM, from t = 0.5 s.
 std::vector<midi::Note> scale_melody() {

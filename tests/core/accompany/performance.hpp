@@ -13,6 +13,9 @@
 
 namespace duet::accompany::test {
 
+/// The sample rate the engine tests play at.
+constexpr double kRate = 48000.0;
+
 struct TimedEvent {
     std::int64_t frame = 0;
     std::uint8_t status = 0, key = 0, velocity = 0;

@@ -15,7 +15,7 @@
 namespace duet::accompany {
 namespace {
 
-constexpr double kRate = 48000.0;
+using test::kRate;
 
 void expect_well_formed(const std::vector<test::TimedEvent>& stream, bool all_released) {
     std::array<int, 128> sounding{};

@@ -19,7 +19,7 @@
 namespace duet::accompany {
 namespace {
 
-constexpr double kRate = 48000.0;
+using test::kRate;
 constexpr int kBarsAfter = 6;
 constexpr std::uint32_t kSeeds = 5;
 

@@ -26,7 +26,7 @@
 namespace duet::accompany {
 namespace {
 
-constexpr double kRate = 48000.0;
+using test::kRate;
 constexpr std::uint32_t kSeeds = 5;
 const char* const kMelodies[] = {"ode_to_joy", "jingle_bells", "twinkle_twinkle", "frere_jacques"};
 

@@ -20,7 +20,7 @@ TEST(AnalyzerRealTime, FeedingAndQueryingDoNotAllocate) {
     std::size_t during = 0;
     double sink = 0.0;
     {
-        const test::CountAllocations counter;
+        const duet::test::CountAllocations counter;
         for (int pass = 0; pass < 2; ++pass) { // the second pass runs after reset()
             for (int b = 0; b < 80; ++b) {     // past the bar capacity, on purpose
                 const double line = 2.0 * b;
@@ -44,7 +44,7 @@ TEST(AnalyzerRealTime, FeedingAndQueryingDoNotAllocate) {
     EXPECT_GT(sink, 0.0);
 
     // The counter does count: a vector allocates.
-    const test::CountAllocations check;
+    const duet::test::CountAllocations check;
     std::vector<int> v(10);
     EXPECT_GT(check.count(), 0u);
     EXPECT_EQ(v.size(), 10u);

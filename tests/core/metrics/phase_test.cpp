@@ -11,8 +11,6 @@
 namespace duet::metrics {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
 /// A uniform number in [0, 1) from the generator's top 53 bits (the same on every platform).
 double unit(std::mt19937_64& rng) {
     return static_cast<double>(rng() >> 11) * 0x1p-53;
@@ -35,8 +33,8 @@ TEST(PhaseLocking, IndependentPhasesAreNearZero) {
     std::mt19937_64 rng(29);
     std::vector<double> human, partner;
     for (int i = 0; i < n; ++i) {
-        human.push_back(2.0 * kPi * unit(rng));
-        partner.push_back(2.0 * kPi * unit(rng));
+        human.push_back(2.0 * std::numbers::pi * unit(rng));
+        partner.push_back(2.0 * std::numbers::pi * unit(rng));
     }
     const double si = phase_locking_value(human, partner).value();
     EXPECT_LT(si, 4.0 / std::sqrt(static_cast<double>(n)));
@@ -45,7 +43,7 @@ TEST(PhaseLocking, IndependentPhasesAreNearZero) {
 
 TEST(PhaseLocking, HalfTheTimeOppositeIsZero) {
     // Differences 0 and π alternate: the unit vectors cancel exactly.
-    const std::vector<double> human = {0.0, kPi, 0.0, kPi};
+    const std::vector<double> human = {0.0, std::numbers::pi, 0.0, std::numbers::pi};
     const std::vector<double> partner = {0.0, 0.0, 0.0, 0.0};
     EXPECT_NEAR(phase_locking_value(human, partner).value(), 0.0, 1e-15);
 }
@@ -75,7 +73,7 @@ TEST(PhaseLockingSum, RunInClosedFormEqualsSampleBySample) {
 TEST(PhaseLockingSum, MergesAndIgnoresNonFinite) {
     PhaseLockingSum a, b;
     a.add(0.0);
-    b.add(kPi);
+    b.add(std::numbers::pi);
     b.add(std::nan(""));
     a.add(b);
     EXPECT_EQ(a.count(), 2u);
@@ -83,11 +81,11 @@ TEST(PhaseLockingSum, MergesAndIgnoresNonFinite) {
 }
 
 TEST(WrapPhase, IntoMinusPiToPi) {
-    EXPECT_NEAR(wrap_phase(3.0 * kPi / 2.0), -kPi / 2.0, 1e-15);
-    EXPECT_NEAR(wrap_phase(-3.0 * kPi / 2.0), kPi / 2.0, 1e-15);
-    EXPECT_NEAR(wrap_phase(0.1 + 20.0 * kPi), 0.1, 1e-13);
-    EXPECT_EQ(wrap_phase(-kPi), kPi);
-    EXPECT_EQ(wrap_phase(kPi), kPi);
+    EXPECT_NEAR(wrap_phase(3.0 * std::numbers::pi / 2.0), -std::numbers::pi / 2.0, 1e-15);
+    EXPECT_NEAR(wrap_phase(-3.0 * std::numbers::pi / 2.0), std::numbers::pi / 2.0, 1e-15);
+    EXPECT_NEAR(wrap_phase(0.1 + 20.0 * std::numbers::pi), 0.1, 1e-13);
+    EXPECT_EQ(wrap_phase(-std::numbers::pi), std::numbers::pi);
+    EXPECT_EQ(wrap_phase(std::numbers::pi), std::numbers::pi);
 }
 
 } // namespace

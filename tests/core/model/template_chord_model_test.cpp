@@ -9,13 +9,14 @@ namespace {
 
 using music::Chord;
 
-constexpr music::Token kC = 1, kE = 5, kG = 8;
+constexpr music::Token kNoteC = 1, kNoteE = 5, kNoteG = 8;
 
 // Bar C C C C E E E E G G G G - - - -: C appears in C, F, Am; E in C, Em, Am; G in C, Em, G.
 // Scores: C 4+4+4 = 12, Dm 0, Em 4+4 = 8, F 4, G 4, Am 4+4 = 8, Bdim 0; total 36.
 // P = 12/36, 0, 8/36, 4/36, 4/36, 8/36, 0.
 TEST(TemplateChordModel, ProbabilitiesAreNormalisedScores) {
-    const music::BarTokens bar = {kC, kC, kC, kC, kE, kE, kE, kE, kG, kG, kG, kG, 0, 0, 0, 0};
+    const music::BarTokens bar = {kNoteC, kNoteC, kNoteC, kNoteC, kNoteE, kNoteE, kNoteE, kNoteE,
+                                  kNoteG, kNoteG, kNoteG, kNoteG, 0,      0,      0,      0};
     TemplateChordModel model;
     const ChordProbabilities p = model.predict(bar, std::nullopt);
     const ChordProbabilities expected = {12.0F / 36, 0.0F,      8.0F / 36, 4.0F / 36,
@@ -31,7 +32,7 @@ TEST(TemplateChordModel, PartialBarUsesThePushedStepsOnly) {
     TemplateChordModel model;
     model.reset(std::nullopt);
     for (int i = 0; i < 4; ++i)
-        ASSERT_TRUE(model.push(kC));
+        ASSERT_TRUE(model.push(kNoteC));
     const ChordProbabilities p = model.probabilities();
     EXPECT_EQ(model.steps(), 4);
     EXPECT_FLOAT_EQ(p[music::index(Chord::C)], 1.0F / 3);
@@ -44,7 +45,7 @@ TEST(TemplateChordModel, PartialBarUsesThePushedStepsOnly) {
 // else to C (first in the preference order C, G, F, Am, Dm, Em, Bdim).
 TEST(TemplateChordModel, TiesFollowTheTemplateRules) {
     music::BarTokens bar{};
-    bar.fill(kE);
+    bar.fill(kNoteE);
     TemplateChordModel model;
     model.predict(bar, Chord::Am);
     EXPECT_EQ(model.chord(), Chord::Am);
@@ -72,8 +73,8 @@ TEST(TemplateChordModel, PushRejectsBadTokensAndAFullBar) {
     EXPECT_FALSE(model.push(13));
     EXPECT_EQ(model.steps(), 0);
     for (int i = 0; i < music::kStepsPerBar; ++i)
-        EXPECT_TRUE(model.push(kG));
-    EXPECT_FALSE(model.push(kG));
+        EXPECT_TRUE(model.push(kNoteG));
+    EXPECT_FALSE(model.push(kNoteG));
     EXPECT_EQ(model.steps(), music::kStepsPerBar);
 }
 

@@ -1,3 +1,4 @@
+#include "bar_tokens.hpp"
 #include "music/template_model.hpp"
 
 #include <algorithm>
@@ -9,11 +10,7 @@ namespace duet::music {
 namespace {
 
 // Tokens: C 1, D 3, E 5, F 6, G 8, A 10, B 12, C# 2.
-BarTokens tokens(std::initializer_list<int> values) {
-    BarTokens bar{};
-    std::copy(values.begin(), values.end(), bar.begin());
-    return bar;
-}
+using namespace test; // tokens()
 
 using Scores = std::array<int, kChordCount>; // C Dm Em F G Am Bdim
 

@@ -1,3 +1,4 @@
+#include "bar_tokens.hpp"
 #include "music/tokenizer.hpp"
 
 #include <algorithm>
@@ -21,11 +22,7 @@ midi::Note note(int pitch, double on, double off) {
     return midi::Note{static_cast<std::uint8_t>(pitch), 100, on, off, 0};
 }
 
-BarTokens tokens(std::initializer_list<int> values) {
-    BarTokens bar{};
-    std::copy(values.begin(), values.end(), bar.begin());
-    return bar;
-}
+using namespace test; // tokens()
 
 TEST(Tokenizer, EmptyBarIsAllRests) {
     EXPECT_EQ(tokenize_bar({}, kGrid), BarTokens{});

@@ -38,7 +38,7 @@ void expect_equal(const KeyboardCalibration& a, const KeyboardCalibration& b) {
     EXPECT_EQ(a.chord_roots, b.chord_roots);
 }
 
-std::string problem(const std::string& text) {
+std::string keyboard_problem(const std::string& text) {
     try {
         parse_keyboard(text, "k.json");
     } catch (const KeyboardFileError& e) {
@@ -88,56 +88,57 @@ TEST(KeyboardFile, RoundTripsThroughAFile) {
 }
 
 TEST(KeyboardFile, NotJson) {
-    EXPECT_THAT(problem(""), HasSubstr("not JSON"));
-    EXPECT_THAT(problem("{\"format\": \"duet-keyboard\", "), HasSubstr("not JSON"));
-    EXPECT_THAT(problem("{\"white_key_width\": NaN}"), HasSubstr("not JSON"));
-    EXPECT_THAT(problem("\x89PNG\r\n"), HasSubstr("not JSON"));
-    EXPECT_EQ(problem("[1, 2, 3]"), "not a JSON object");
+    EXPECT_THAT(keyboard_problem(""), HasSubstr("not JSON"));
+    EXPECT_THAT(keyboard_problem("{\"format\": \"duet-keyboard\", "), HasSubstr("not JSON"));
+    EXPECT_THAT(keyboard_problem("{\"white_key_width\": NaN}"), HasSubstr("not JSON"));
+    EXPECT_THAT(keyboard_problem("\x89PNG\r\n"), HasSubstr("not JSON"));
+    EXPECT_EQ(keyboard_problem("[1, 2, 3]"), "not a JSON object");
 }
 
 TEST(KeyboardFile, WrongFormatOrVersion) {
-    EXPECT_EQ(problem(edited([](json& j) { j["format"] = "duet-model"; })),
+    EXPECT_EQ(keyboard_problem(edited([](json& j) { j["format"] = "duet-model"; })),
               "\"format\" is not \"duet-keyboard\"");
-    EXPECT_EQ(problem(edited([](json& j) { j["version"] = 2; })),
+    EXPECT_EQ(keyboard_problem(edited([](json& j) { j["version"] = 2; })),
               "unsupported version 2 (this Duet reads version 1)");
-    EXPECT_EQ(problem(edited([](json& j) { j.erase("version"); })), "the file misses \"version\"");
+    EXPECT_EQ(keyboard_problem(edited([](json& j) { j.erase("version"); })),
+              "the file misses \"version\"");
 }
 
 TEST(KeyboardFile, MissingUnknownOrMistypedFields) {
-    EXPECT_EQ(problem(edited([](json& j) { j.erase("key_depth"); })),
+    EXPECT_EQ(keyboard_problem(edited([](json& j) { j.erase("key_depth"); })),
               "the file misses \"key_depth\"");
-    EXPECT_EQ(problem(edited([](json& j) { j["key_dept"] = 0.1; })),
+    EXPECT_EQ(keyboard_problem(edited([](json& j) { j["key_dept"] = 0.1; })),
               "the file has an unknown field \"key_dept\"");
-    EXPECT_EQ(problem(edited([](json& j) { j["sounding_depth"] = "6 mm"; })),
+    EXPECT_EQ(keyboard_problem(edited([](json& j) { j["sounding_depth"] = "6 mm"; })),
               "\"sounding_depth\" is not a number");
-    EXPECT_EQ(problem(edited([](json& j) { j["reference"] = 3; })),
+    EXPECT_EQ(keyboard_problem(edited([](json& j) { j["reference"] = 3; })),
               "\"reference\" is not an object");
-    EXPECT_EQ(problem(edited([](json& j) { j["reference"]["joints"].erase(5); })),
+    EXPECT_EQ(keyboard_problem(edited([](json& j) { j["reference"]["joints"].erase(5); })),
               "reference joints must be an array of 6 numbers");
-    EXPECT_EQ(problem(edited([](json& j) { j["reference"]["joints"][2] = nullptr; })),
+    EXPECT_EQ(keyboard_problem(edited([](json& j) { j["reference"]["joints"][2] = nullptr; })),
               "reference joint 3 is not a number");
-    EXPECT_EQ(problem(edited([](json& j) { j["reference"]["chord"] = "E7"; })),
+    EXPECT_EQ(keyboard_problem(edited([](json& j) { j["reference"]["chord"] = "E7"; })),
               "reference chord \"E7\" is not one of C Dm Em F G Am Bdim");
-    EXPECT_EQ(problem(edited([](json& j) { j["reference"]["root_note"] = 57.5; })),
+    EXPECT_EQ(keyboard_problem(edited([](json& j) { j["reference"]["root_note"] = 57.5; })),
               "reference root_note is not an integer");
-    EXPECT_EQ(problem(edited([](json& j) { j["chord_roots"]["Cm"] = 0; })),
+    EXPECT_EQ(keyboard_problem(edited([](json& j) { j["chord_roots"]["Cm"] = 0; })),
               "\"chord_roots\" has an unknown chord \"Cm\"");
-    EXPECT_EQ(problem(edited([](json& j) { j["chord_roots"].erase("Bdim"); })),
+    EXPECT_EQ(keyboard_problem(edited([](json& j) { j["chord_roots"].erase("Bdim"); })),
               "\"chord_roots\" misses \"Bdim\"");
 }
 
 TEST(KeyboardFile, ValuesThatDescribeNoKeyboard) {
-    EXPECT_THAT(problem(edited([](json& j) { j["white_key_width"] = -0.0235; })),
+    EXPECT_THAT(keyboard_problem(edited([](json& j) { j["white_key_width"] = -0.0235; })),
                 HasSubstr("finite and positive"));
-    EXPECT_THAT(problem(edited([](json& j) { j["sounding_depth"] = 0.02; })),
+    EXPECT_THAT(keyboard_problem(edited([](json& j) { j["sounding_depth"] = 0.02; })),
                 HasSubstr("is not inside the key dip"));
-    EXPECT_THAT(problem(edited([](json& j) { j["reference"]["root_note"] = 58; })),
+    EXPECT_THAT(keyboard_problem(edited([](json& j) { j["reference"]["root_note"] = 58; })),
                 HasSubstr("is not a white key"));
-    EXPECT_THAT(problem(edited([](json& j) { j["chord_roots"]["G"] = 5; })),
+    EXPECT_THAT(keyboard_problem(edited([](json& j) { j["chord_roots"]["G"] = 5; })),
                 HasSubstr("does not put its root under the little finger"));
     std::string huge = serialize_keyboard(sample());
     huge.replace(huge.find("0.0231"), 6, "1e999");
-    EXPECT_FALSE(problem(huge).empty());
+    EXPECT_FALSE(keyboard_problem(huge).empty());
 }
 
 TEST(KeyboardFile, FilesThatCannotBeRead) {
