@@ -68,8 +68,10 @@ int run_supervised(const engine::Session& session, engine::RehearsalOptions opti
             const PlaybackLoop::Step next = loop_state.step(*r->player(), bar, elapsed);
             if (next == PlaybackLoop::Step::end)
                 break;
-            if (next == PlaybackLoop::Step::start_again)
-                start();
+            if (next == PlaybackLoop::Step::start_again) {
+                loop_state.starting(*r->player());
+                r->start_player_again();
+            }
         }
         std::this_thread::sleep_for(std::chrono::milliseconds(50));
     }
@@ -178,6 +180,13 @@ int run_headless(const Arguments& args) {
                         "dropped\n",
                         player->playbacks(), bars, player->playbacks() * bars,
                         player->late_events(), player->dropped_events());
+        }
+        // Each client's own work per period: where a late cycle's time went.
+        for (const auto& [name, t] : rehearsal.process_timings()) {
+            std::printf("process: %s: mean %.3f ms, longest %.3f ms, %llu of %llu periods over\n",
+                        name.c_str(), t.mean * 1e3, t.longest * 1e3,
+                        static_cast<unsigned long long>(t.over_period),
+                        static_cast<unsigned long long>(t.calls));
         }
         std::printf("wrote %s\nwrote %s\n", result.files.midi.string().c_str(),
                     result.files.json.string().c_str());

@@ -77,7 +77,7 @@ PlaybackLoop::Step PlaybackLoop::step(const jack::MidiPlayer& player, double bar
     // A loop begins no playback once the seconds are up: it ends like a single one.
     const bool again = loop_ && !(seconds_ > 0.0 && elapsed >= seconds_);
     if (again)
-        return since >= bar ? Step::start_again : Step::wait;
+        return Step::start_again; // scheduled in tempo by Rehearsal::start_player_again
     return since >= 2.0 * bar ? Step::end : Step::wait;
 }
 
@@ -123,7 +123,7 @@ PlayResult play_headless(Rehearsal& rehearsal, const PlayOptions& options,
                 break;
             if (next == PlaybackLoop::Step::start_again) {
                 loop.starting(*player);
-                player->start_next_period();
+                rehearsal.start_player_again();
             }
         }
         std::this_thread::sleep_for(std::chrono::milliseconds(50));

@@ -33,9 +33,10 @@ struct PlayOptions {
     /// Stop after this many seconds; 0: when the player has finished and the last chord has
     /// sounded (two bars after the melody's end), or never without a player.
     double seconds = 0.0;
-    /// Play the melody again one bar after each end; once `seconds` are up no playback begins,
-    /// and the run ends two bars after the end of the one playing (its last chord), as without
-    /// a loop. With `seconds` 0, until `stop`.
+    /// Play the melody again after each end, in tempo: a bar's rest after its last bar
+    /// (Rehearsal::start_player_again); once `seconds` are up no playback begins, and the run
+    /// ends two bars after the end of the one playing (its last chord), as without a loop. With
+    /// `seconds` 0, until `stop`.
     bool loop = false;
     /// Record the take (what feeds the accompanist, and its chords) and write it here; empty: no
     /// take. Without a player the take starts when the run does.
@@ -43,8 +44,9 @@ struct PlayOptions {
 };
 
 /// When a headless run's player plays again and when the run ends, as PlayOptions says: after a
-/// playback, with `loop` and the seconds not up, a bar's rest and the next playback; otherwise two
-/// bars for the last chord and the end. Without `loop`, a run with seconds ends when they are up,
+/// playback, with `loop` and the seconds not up, the next playback, which the caller schedules in
+/// tempo (Rehearsal::start_player_again: a bar's rest after the last bar); otherwise two bars for
+/// the last chord and the end. Without `loop`, a run with seconds ends when they are up,
 /// wherever the player is (the caller checks; step() then only waits). Polled by one thread.
 class PlaybackLoop {
 public:

@@ -12,6 +12,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
+#include <optional>
 #include <stdexcept>
 #include <thread>
 
@@ -73,6 +75,14 @@ Rehearsal::Rehearsal(const Session& session, RehearsalOptions options)
             n.on -= earliest;
             n.off -= earliest;
         }
+        // The melody's bars: up to the bar line at or after its last note-off (a release within
+        // a sixteenth after a bar line belongs to the bar before), then a bar's rest.
+        double end = 0.0;
+        for (const auto& n : notes)
+            end = std::max(end, n.off);
+        const double bar = bar_seconds();
+        const double bars = std::max(1.0, std::ceil(end / bar - 1.0 / 16.0));
+        loop_period_ = accompany::performed_time((bars + 1.0) * bar, human);
     }
     std::filesystem::path soundfont;
     if (session_.synth.enabled) {
@@ -236,6 +246,28 @@ host::PluginInstance* Rehearsal::meter() const {
     return find_plugin(met::uris::plugin);
 }
 
+jack_nframes_t Rehearsal::start_player_again() {
+    if (!player_)
+        throw std::logic_error("this session has no player");
+    const std::optional<jack_nframes_t> previous = player_->start_frame();
+    if (!previous)
+        return start_player();
+    const double rate = observer_->sample_rate();
+    const auto bar = static_cast<std::int64_t>(std::llround(bar_seconds() * rate));
+    // Frame times wrap at 2^32: distances are taken from the previous start.
+    const jack_nframes_t now = player_->client().frame_time();
+    std::int64_t ahead = std::llround(loop_period_ * rate);
+    const auto elapsed = static_cast<std::int64_t>(static_cast<jack_nframes_t>(now - *previous));
+    // A period of margin: the request must reach the process thread before its frame.
+    const std::int64_t earliest =
+        elapsed + static_cast<std::int64_t>(player_->client().buffer_size());
+    if (ahead < earliest && bar > 0)
+        ahead += (earliest - ahead + bar - 1) / bar * bar;
+    const jack_nframes_t start = *previous + static_cast<jack_nframes_t>(ahead);
+    player_->start_at(start);
+    return start;
+}
+
 jack_nframes_t Rehearsal::start_player(double delay) {
     if (!player_)
         throw std::logic_error("this session has no player");
@@ -263,6 +295,13 @@ std::vector<jack::Client*> Rehearsal::clients() const {
     if (player_)
         all.push_back(&player_->client());
     return all;
+}
+
+std::vector<std::pair<std::string, jack::ProcessTiming>> Rehearsal::process_timings() const {
+    std::vector<std::pair<std::string, jack::ProcessTiming>> timings;
+    for (const jack::Client* c : clients())
+        timings.emplace_back(c->name(), c->process_timing());
+    return timings;
 }
 
 std::set<std::string> Rehearsal::client_names() const {

@@ -16,6 +16,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace duet::engine {
@@ -91,6 +92,18 @@ public:
     /// Starts the player `delay` seconds from now; returns the start frame. Throws
     /// std::logic_error without a player.
     jack_nframes_t start_player(double delay = 0.5);
+    /// From one playback's start to the next when the melody is played again, s: its whole bars
+    /// and a bar's rest, as the player performs them (drift included), so that a loop keeps the
+    /// beat and the bar.
+    double loop_period() const { return loop_period_; }
+    /// How long each of the session's clients (plugins, synth, player) took in its process
+    /// callbacks, by client name.
+    std::vector<std::pair<std::string, jack::ProcessTiming>> process_timings() const;
+    /// Plays the melody again in tempo: one loop_period() after the latest playback began (the
+    /// first bar line after the rest), or, when that moment has passed, on the next bar line of
+    /// the written tempo still ahead. Returns the start frame; without an earlier playback, as
+    /// start_player(). Throws std::logic_error without a player.
+    jack_nframes_t start_player_again();
 
     /// The output control values of `instance` by symbol (the meter's readings, the
     /// accompanist's bar and chord).
@@ -158,6 +171,7 @@ private:
     std::unique_ptr<jack::MidiPlayer> player_;
     std::vector<midi::Note> performance_;
     double melody_bpm_ = 90.0;
+    double loop_period_ = 0.0;
     int beats_per_bar_ = 4;
     std::filesystem::path melody_path_;
     std::set<std::string> ignored_;

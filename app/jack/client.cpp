@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <chrono>
 #include <cstdio>
 #include <cstring>
 
@@ -82,6 +83,36 @@ void Client::on_shutdown(jack_status_t, const char* reason, void* self) noexcept
     client.alive_.store(false, std::memory_order_release);
 }
 
+int Client::on_process(jack_nframes_t frames, void* self) noexcept {
+    auto* client = static_cast<Client*>(self);
+    const auto began = std::chrono::steady_clock::now();
+    client->handler_->process(frames);
+    const auto took =
+        static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                       std::chrono::steady_clock::now() - began)
+                                       .count());
+    // One writer: plain loads and stores of the atomics, no read-modify-write.
+    const auto relaxed = std::memory_order_relaxed;
+    client->busy_ns_.store(client->busy_ns_.load(relaxed) + took, relaxed);
+    if (took > client->longest_ns_.load(relaxed))
+        client->longest_ns_.store(took, relaxed);
+    if (static_cast<double>(took) > client->period_ns_per_frame_ * static_cast<double>(frames))
+        client->over_period_.store(client->over_period_.load(relaxed) + 1, relaxed);
+    client->calls_.store(client->calls_.load(relaxed) + 1, std::memory_order_release);
+    return 0;
+}
+
+ProcessTiming Client::process_timing() const noexcept {
+    ProcessTiming timing;
+    timing.calls = calls_.load(std::memory_order_acquire);
+    timing.over_period = over_period_.load(std::memory_order_relaxed);
+    timing.longest = static_cast<double>(longest_ns_.load(std::memory_order_relaxed)) * 1e-9;
+    if (timing.calls > 0)
+        timing.mean = static_cast<double>(busy_ns_.load(std::memory_order_relaxed)) * 1e-9 /
+                      static_cast<double>(timing.calls);
+    return timing;
+}
+
 int Client::on_xrun(void* self) noexcept {
     static_cast<Client*>(self)->xruns_.fetch_add(1, std::memory_order_release);
     return 0;
@@ -133,11 +164,9 @@ void Client::activate(ProcessHandler& handler) {
     require_alive("activate");
     if (active_)
         throw JackError(describe() + " is already active");
-    const auto trampoline = [](jack_nframes_t frames, void* target) noexcept -> int {
-        static_cast<ProcessHandler*>(target)->process(frames);
-        return 0;
-    };
-    if (jack_set_process_callback(client_, trampoline, &handler) != 0)
+    handler_ = &handler;
+    period_ns_per_frame_ = 1e9 / static_cast<double>(sample_rate());
+    if (jack_set_process_callback(client_, &Client::on_process, this) != 0)
         throw JackError(describe() + " cannot set its process callback");
     if (jack_activate(client_) != 0)
         throw JackError(describe() + " cannot be activated");

@@ -5,6 +5,7 @@
 #include <array>
 #include <atomic>
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,15 @@ private:
     friend class Client;
     explicit Port(jack_port_t* port) : port_(port) {}
     jack_port_t* port_;
+};
+
+/// How long a client's process callbacks took, by the wall clock from their first line to their
+/// last (time the thread was preempted included), since it was activated.
+struct ProcessTiming {
+    std::uint64_t calls = 0;
+    std::uint64_t over_period = 0; ///< callbacks that took longer than their period
+    double longest = 0.0;          ///< s
+    double mean = 0.0;             ///< s
 };
 
 /// A JACK client: opened on construction (never starting a server), closed on destruction.
@@ -93,6 +103,8 @@ public:
     /// How many xruns the server has reported since this client opened. In a period with an
     /// xrun, clients may run late and see the next period's frame time.
     std::size_t xruns() const noexcept { return xruns_.load(std::memory_order_acquire); }
+    /// The process callbacks' timing since activate() (any thread).
+    ProcessTiming process_timing() const noexcept;
 
     /// False once the server has shut down or dropped this client.
     bool alive() const noexcept { return alive_.load(std::memory_order_acquire); }
@@ -115,6 +127,14 @@ private:
     bool active_ = false;
     std::atomic<bool> alive_{true};
     std::atomic<std::size_t> xruns_{0};
+    // The process thread's timing: written by it alone, read by any thread.
+    ProcessHandler* handler_ = nullptr;
+    double period_ns_per_frame_ = 0.0;
+    std::atomic<std::uint64_t> calls_{0};
+    std::atomic<std::uint64_t> over_period_{0};
+    std::atomic<std::uint64_t> busy_ns_{0};
+    std::atomic<std::uint64_t> longest_ns_{0};
+    static int on_process(jack_nframes_t frames, void* self) noexcept;
     std::array<char, 256> shutdown_reason_{}; // written by on_shutdown before alive_ turns false
 };
 

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -65,10 +66,11 @@ TEST_F(Headless, TheDemoPlaysTheMelodyToItsEndAndWritesTheTake) {
     EXPECT_EQ(leftovers(), std::set<std::string>{});
 }
 
-// --loop: the melody again a bar after its end; once the seconds are up no playback begins, and
-// the one playing goes to its end and its last chord, so nothing is left sounding.
+// --loop: the melody again in tempo, a bar's rest after its last bar; once the seconds are up no
+// playback begins, and the one playing goes to its end and its last chord, so nothing is left
+// sounding.
 TEST_F(Headless, TheLoopPlaysTheMelodyAgainAndEndsWithAWholePlayback) {
-    // Two bars of quarter notes at 120 BPM: 4 s a playback, 2 s between playbacks.
+    // Two bars of quarter notes at 120 BPM: 4 s a playback, then a bar's rest (2 s).
     midi::Sequence written;
     written.tempo_map = {{0.0, 120.0}};
     written.tracks.push_back({"Melody", {}, 0});
@@ -96,17 +98,19 @@ TEST_F(Headless, TheLoopPlaysTheMelodyAgainAndEndsWithAWholePlayback) {
     const midi::Sequence recorded = midi::read_file(take / "take.mid");
     ASSERT_EQ(recorded.tracks.size(), 2u);
     ASSERT_EQ(recorded.tracks[0].notes.size(), 2 * notes.size());
-    // The second playback is the first one again, a bar (2 s) after the first one's last note-off
-    // (written at 3.95 s; the demo's player drifts and jitters, so as it was played), within the
-    // run's polling (50 ms) and a period.
+    // The second playback is the first one again, in tempo: every note of it comes the same time
+    // after the same note of the first one, to the frame, whatever the run's polling (50 ms):
+    // the melody's two bars and the bar's rest, 6 s at the written tempo (the demo's player
+    // drifts a little), on the bar line after the rest.
     const auto& played = recorded.tracks[0].notes;
-    for (std::size_t i = 0; i < notes.size(); ++i)
+    std::vector<double> gaps;
+    for (std::size_t i = 0; i < notes.size(); ++i) {
         ASSERT_EQ(played[notes.size() + i].pitch, played[i].pitch);
-    const double end = played[notes.size() - 1].off - played[0].on;
-    EXPECT_NEAR(end, 3.95, 0.2);
-    const double gap = played[notes.size()].on - played[0].on;
-    EXPECT_GT(gap, end + 2.0 - 0.01);
-    EXPECT_LT(gap, end + 2.0 + 0.25);
+        gaps.push_back(played[notes.size() + i].on - played[i].on);
+    }
+    const auto [shortest, longest] = std::minmax_element(gaps.begin(), gaps.end());
+    EXPECT_LT(*longest - *shortest, 0.001);
+    EXPECT_NEAR(*shortest, 6.0, 0.3);
     EXPECT_FALSE(recorded.tracks[1].notes.empty());
     EXPECT_EQ(leftovers(), std::set<std::string>{});
 }

@@ -114,6 +114,13 @@ awk -v g="$growth" 'BEGIN { exit !(g <= 5.0) }' || problems+=("resident memory g
     echo "| playbacks of the melody | ${playbacks:-?} | |"
     echo "| bars played / measured by the meter | ${bars_played:-?} / ${bars_measured:-?} | all |"
     echo "| notes still sounding at the end | ${sounding:-?} | 0 |"
+    echo
+    echo "Each client's process callback, by the wall clock (duet's \"process:\" lines):"
+    echo
+    echo "| client | mean | longest | periods over their length |"
+    echo "| --- | ---: | ---: | ---: |"
+    sed -nE 's/^process: (.*): mean ([0-9.]+ ms), longest ([0-9.]+ ms), ([0-9]+ of [0-9]+) periods over$/| \1 | \2 | \3 | \4 |/p' \
+        "$out/duet.log"
 } >"$out/soak.md"
 cat "$out/soak.md"
 if [ ${#problems[@]} -gt 0 ]; then
