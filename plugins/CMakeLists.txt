@@ -11,7 +11,7 @@
 # puts them under ${CMAKE_INSTALL_PREFIX}/${DUET_LV2_INSTALL_DIR}. Debian keeps LV2 bundles in
 # /usr/lib/lv2, not in the multiarch libdir (lv2-dev's own spec bundles and lv2_validate live there,
 # and so do the plugins of Debian's LV2 packages); lilv searches both.
-pkg_check_modules(LV2 REQUIRED IMPORTED_TARGET lv2)
+pkg_check_modules(LV2 REQUIRED IMPORTED_TARGET lv2>=1.18) # LV2_SYMBOL_EXPORT says extern "C"
 
 set(DUET_LV2_URI_BASE "http://duet-music.org/plugins/")
 set(DUET_LV2_BUILD_DIR "${PROJECT_BINARY_DIR}/lv2" CACHE INTERNAL "Where the LV2 bundles are laid out in the build tree")

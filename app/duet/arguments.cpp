@@ -27,8 +27,9 @@ set), the manager says which session to open and where to save it.
   --take DIR           headless: record the take into DIR (take.mid, take.json, take.wav;
                        default for the demo: ./duet-take); without a take, a session outlives the
                        JACK server: when the server returns, the session is reopened as it was
-  --loop               headless: the player plays the melody again one bar after it ends (a
-                       rehearsal loop, and the soak's player); with --seconds, no playback begins
+  --loop               headless: the player plays the melody again, in tempo, a bar's rest
+                       after its last bar (a rehearsal loop, and the soak's player); with
+                       --seconds, no playback begins
                        once they are up and the one playing goes to its end
   --save-session FILE  headless: on the way out, save the session as it is then
   --screenshot FILE    open the window, run --seconds, write a PNG of it to FILE and exit

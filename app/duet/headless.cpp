@@ -65,12 +65,16 @@ int run_supervised(const engine::Session& session, engine::RehearsalOptions opti
             break;
         if (playing) {
             const double bar = r->bar_seconds();
-            const PlaybackLoop::Step next = loop_state.step(*r->player(), bar, elapsed);
+            std::optional<Rehearsal::NextPlayback> again;
+            const PlaybackLoop::Step next = loop_state.step(*r->player(), bar, elapsed, [&] {
+                again = r->next_playback();
+                return again->in_seconds;
+            });
             if (next == PlaybackLoop::Step::end)
                 break;
             if (next == PlaybackLoop::Step::start_again) {
                 loop_state.starting(*r->player());
-                r->start_player_again();
+                r->start_player_at(again->frame);
             }
         }
         std::this_thread::sleep_for(std::chrono::milliseconds(50));

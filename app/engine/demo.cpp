@@ -66,7 +66,8 @@ void PlaybackLoop::starting(const jack::MidiPlayer& player) {
     finished_at_.reset();
 }
 
-PlaybackLoop::Step PlaybackLoop::step(const jack::MidiPlayer& player, double bar, double elapsed) {
+PlaybackLoop::Step PlaybackLoop::step(const jack::MidiPlayer& player, double bar, double elapsed,
+                                      const std::function<double()>& next_in) {
     if (!loop_ && seconds_ > 0.0)
         return Step::wait; // the seconds end the run, wherever the player is
     if (!finished_at_ && player.playbacks() >= wanted_ && player.finished())
@@ -75,9 +76,9 @@ PlaybackLoop::Step PlaybackLoop::step(const jack::MidiPlayer& player, double bar
         return Step::wait;
     const double since = std::chrono::duration<double>(Clock::now() - *finished_at_).count();
     // A loop begins no playback once the seconds are up: it ends like a single one.
-    const bool again = loop_ && !(seconds_ > 0.0 && elapsed >= seconds_);
+    const bool again = loop_ && !(seconds_ > 0.0 && elapsed + next_in() >= seconds_);
     if (again)
-        return Step::start_again; // scheduled in tempo by Rehearsal::start_player_again
+        return Step::start_again; // booked in tempo: Rehearsal::next_playback
     return since >= 2.0 * bar ? Step::end : Step::wait;
 }
 
@@ -118,12 +119,16 @@ PlayResult play_headless(Rehearsal& rehearsal, const PlayOptions& options,
         if (!options.loop && options.seconds > 0.0 && elapsed >= options.seconds)
             break;
         if (player) {
-            const PlaybackLoop::Step next = loop.step(*player, bar, elapsed);
+            std::optional<Rehearsal::NextPlayback> again;
+            const PlaybackLoop::Step next = loop.step(*player, bar, elapsed, [&] {
+                again = rehearsal.next_playback();
+                return again->in_seconds;
+            });
             if (next == PlaybackLoop::Step::end)
                 break;
             if (next == PlaybackLoop::Step::start_again) {
                 loop.starting(*player);
-                rehearsal.start_player_again();
+                rehearsal.start_player_at(again->frame);
             }
         }
         std::this_thread::sleep_for(std::chrono::milliseconds(50));

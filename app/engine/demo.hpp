@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -34,7 +35,7 @@ struct PlayOptions {
     /// sounded (two bars after the melody's end), or never without a player.
     double seconds = 0.0;
     /// Play the melody again after each end, in tempo: a bar's rest after its last bar
-    /// (Rehearsal::start_player_again); once `seconds` are up no playback begins, and the run
+    /// (Rehearsal::next_playback); no playback begins once `seconds` are up, and the run
     /// ends two bars after the end of the one playing (its last chord), as without a loop. With
     /// `seconds` 0, until `stop`.
     bool loop = false;
@@ -44,10 +45,11 @@ struct PlayOptions {
 };
 
 /// When a headless run's player plays again and when the run ends, as PlayOptions says: after a
-/// playback, with `loop` and the seconds not up, the next playback, which the caller schedules in
-/// tempo (Rehearsal::start_player_again: a bar's rest after the last bar); otherwise two bars for
-/// the last chord and the end. Without `loop`, a run with seconds ends when they are up,
-/// wherever the player is (the caller checks; step() then only waits). Polled by one thread.
+/// playback, with `loop`, the next playback, which the caller books in tempo
+/// (Rehearsal::next_playback: a bar's rest after the last bar) unless it would begin once the
+/// seconds are up; otherwise two bars for the last chord and the end. Without `loop`, a run with
+/// seconds ends when they are up, wherever the player is (the caller checks; step() then only
+/// waits). Polled by one thread.
 class PlaybackLoop {
 public:
     enum class Step { wait, start_again, end };
@@ -55,8 +57,10 @@ public:
     PlaybackLoop(bool loop, double seconds) : loop_(loop), seconds_(seconds) {}
     /// Call just before asking `player` to start: its end counts only once that start is taken.
     void starting(const jack::MidiPlayer& player);
-    /// What to do now, `elapsed` seconds into the run, with bars of `bar` seconds.
-    Step step(const jack::MidiPlayer& player, double bar, double elapsed);
+    /// What to do now, `elapsed` seconds into the run, with bars of `bar` seconds; `next_in` tells
+    /// how far from now the next playback would begin (asked once the playback has finished).
+    Step step(const jack::MidiPlayer& player, double bar, double elapsed,
+              const std::function<double()>& next_in);
 
 private:
     using Clock = std::chrono::steady_clock;

@@ -76,13 +76,13 @@ Rehearsal::Rehearsal(const Session& session, RehearsalOptions options)
             n.off -= earliest;
         }
         // The melody's bars: up to the bar line at or after its last note-off (a release within
-        // a sixteenth after a bar line belongs to the bar before), then a bar's rest.
+        // a sixteenth note after a bar line belongs to the bar before), then a bar's rest.
         double end = 0.0;
         for (const auto& n : notes)
             end = std::max(end, n.off);
         const double bar = bar_seconds();
-        const double bars = std::max(1.0, std::ceil(end / bar - 1.0 / 16.0));
-        loop_period_ = accompany::performed_time((bars + 1.0) * bar, human);
+        const double sixteenth = 1.0 / (4.0 * beats_per_bar_);
+        loop_period_ = (std::max(1.0, std::ceil(end / bar - sixteenth)) + 1.0) * bar;
     }
     std::filesystem::path soundfont;
     if (session_.synth.enabled) {
@@ -246,16 +246,18 @@ host::PluginInstance* Rehearsal::meter() const {
     return find_plugin(met::uris::plugin);
 }
 
-jack_nframes_t Rehearsal::start_player_again() {
+Rehearsal::NextPlayback Rehearsal::next_playback() const {
     if (!player_)
         throw std::logic_error("this session has no player");
-    const std::optional<jack_nframes_t> previous = player_->start_frame();
-    if (!previous)
-        return start_player();
     const double rate = observer_->sample_rate();
+    const jack_nframes_t now = player_->client().frame_time();
+    const std::optional<jack_nframes_t> previous = player_->start_frame();
+    if (!previous) {
+        const auto ahead = static_cast<jack_nframes_t>(std::lround(0.5 * rate));
+        return {now + ahead, 0.5};
+    }
     const auto bar = static_cast<std::int64_t>(std::llround(bar_seconds() * rate));
     // Frame times wrap at 2^32: distances are taken from the previous start.
-    const jack_nframes_t now = player_->client().frame_time();
     std::int64_t ahead = std::llround(loop_period_ * rate);
     const auto elapsed = static_cast<std::int64_t>(static_cast<jack_nframes_t>(now - *previous));
     // A period of margin: the request must reach the process thread before its frame.
@@ -263,9 +265,14 @@ jack_nframes_t Rehearsal::start_player_again() {
         elapsed + static_cast<std::int64_t>(player_->client().buffer_size());
     if (ahead < earliest && bar > 0)
         ahead += (earliest - ahead + bar - 1) / bar * bar;
-    const jack_nframes_t start = *previous + static_cast<jack_nframes_t>(ahead);
-    player_->start_at(start);
-    return start;
+    return {*previous + static_cast<jack_nframes_t>(ahead),
+            static_cast<double>(ahead - elapsed) / rate};
+}
+
+void Rehearsal::start_player_at(jack_nframes_t frame) {
+    if (!player_)
+        throw std::logic_error("this session has no player");
+    player_->start_at(frame);
 }
 
 jack_nframes_t Rehearsal::start_player(double delay) {

@@ -93,17 +93,25 @@ public:
     /// std::logic_error without a player.
     jack_nframes_t start_player(double delay = 0.5);
     /// From one playback's start to the next when the melody is played again, s: its whole bars
-    /// and a bar's rest, as the player performs them (drift included), so that a loop keeps the
-    /// beat and the bar.
+    /// and a bar's rest at the written tempo. A loop's playbacks start on the bar lines of the
+    /// written tempo, the grid the meter counts, whatever the player's drift: the rest takes up
+    /// the difference, as a player counting the rest does.
     double loop_period() const { return loop_period_; }
     /// How long each of the session's clients (plugins, synth, player) took in its process
     /// callbacks, by client name.
     std::vector<std::pair<std::string, jack::ProcessTiming>> process_timings() const;
-    /// Plays the melody again in tempo: one loop_period() after the latest playback began (the
-    /// first bar line after the rest), or, when that moment has passed, on the next bar line of
-    /// the written tempo still ahead. Returns the start frame; without an earlier playback, as
-    /// start_player(). Throws std::logic_error without a player.
-    jack_nframes_t start_player_again();
+    /// Where the melody's next playback in a loop begins, in tempo.
+    struct NextPlayback {
+        jack_nframes_t frame = 0; ///< its start frame
+        double in_seconds = 0.0;  ///< how far ahead of now that is
+    };
+    /// One loop_period() after the latest playback began (the first bar line after the rest), or,
+    /// when that moment has passed, the next bar line of the written tempo still ahead; without an
+    /// earlier playback, half a second from now. Throws std::logic_error without a player, or
+    /// JackError when the server is gone.
+    NextPlayback next_playback() const;
+    /// Starts the player at `frame` (a next_playback()). Throws as next_playback().
+    void start_player_at(jack_nframes_t frame);
 
     /// The output control values of `instance` by symbol (the meter's readings, the
     /// accompanist's bar and chord).

@@ -98,10 +98,10 @@ TEST_F(Headless, TheLoopPlaysTheMelodyAgainAndEndsWithAWholePlayback) {
     const midi::Sequence recorded = midi::read_file(take / "take.mid");
     ASSERT_EQ(recorded.tracks.size(), 2u);
     ASSERT_EQ(recorded.tracks[0].notes.size(), 2 * notes.size());
-    // The second playback is the first one again, in tempo: every note of it comes the same time
-    // after the same note of the first one, to the frame, whatever the run's polling (50 ms):
-    // the melody's two bars and the bar's rest, 6 s at the written tempo (the demo's player
-    // drifts a little), on the bar line after the rest.
+    // The second playback is the first one again, in tempo: every note of it comes the melody's
+    // two bars and the bar's rest after the same note of the first one, 6 s at the written tempo
+    // (on the bar line the meter counts, whatever the demo's player drifts), whatever the run's
+    // polling (50 ms); within one tick of the take's MIDI file (0.52 ms at 120 BPM).
     const auto& played = recorded.tracks[0].notes;
     std::vector<double> gaps;
     for (std::size_t i = 0; i < notes.size(); ++i) {
@@ -109,8 +109,8 @@ TEST_F(Headless, TheLoopPlaysTheMelodyAgainAndEndsWithAWholePlayback) {
         gaps.push_back(played[notes.size() + i].on - played[i].on);
     }
     const auto [shortest, longest] = std::minmax_element(gaps.begin(), gaps.end());
-    EXPECT_LT(*longest - *shortest, 0.001);
-    EXPECT_NEAR(*shortest, 6.0, 0.3);
+    EXPECT_NEAR(*shortest, 6.0, 0.0015);
+    EXPECT_NEAR(*longest, 6.0, 0.0015);
     EXPECT_FALSE(recorded.tracks[1].notes.empty());
     EXPECT_EQ(leftovers(), std::set<std::string>{});
 }
