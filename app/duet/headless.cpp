@@ -64,18 +64,8 @@ int run_supervised(const engine::Session& session, engine::RehearsalOptions opti
         if (seconds > 0.0 && elapsed >= seconds && !(loop && playing))
             break;
         if (playing) {
-            const double bar = r->bar_seconds();
-            std::optional<Rehearsal::NextPlayback> again;
-            const PlaybackLoop::Step next = loop_state.step(*r->player(), bar, elapsed, [&] {
-                again = r->next_playback();
-                return again->in_seconds;
-            });
-            if (next == PlaybackLoop::Step::end)
+            if (loop_state.poll(*r, elapsed) == PlaybackLoop::Step::end)
                 break;
-            if (next == PlaybackLoop::Step::start_again) {
-                loop_state.starting(*r->player());
-                r->start_player_at(again->frame);
-            }
         }
         std::this_thread::sleep_for(std::chrono::milliseconds(50));
     }

@@ -82,6 +82,20 @@ PlaybackLoop::Step PlaybackLoop::step(const jack::MidiPlayer& player, double bar
     return since >= 2.0 * bar ? Step::end : Step::wait;
 }
 
+PlaybackLoop::Step PlaybackLoop::poll(Rehearsal& rehearsal, double elapsed) {
+    jack::MidiPlayer& player = *rehearsal.player();
+    std::optional<Rehearsal::NextPlayback> again;
+    const Step next = step(player, rehearsal.bar_seconds(), elapsed, [&] {
+        again = rehearsal.next_playback();
+        return again->in_seconds;
+    });
+    if (next == Step::start_again) {
+        starting(player);
+        rehearsal.start_player_at(again->frame);
+    }
+    return next;
+}
+
 PlayResult play_headless(Rehearsal& rehearsal, const PlayOptions& options,
                          const volatile bool* stop) {
     using clock = std::chrono::steady_clock;
@@ -104,7 +118,6 @@ PlayResult play_headless(Rehearsal& rehearsal, const PlayOptions& options,
         start = recorder->now(); // a live take: from now
     }
     const auto began = clock::now();
-    const double bar = rehearsal.bar_seconds();
     for (;;) {
         if (stop && *stop)
             break;
@@ -119,17 +132,8 @@ PlayResult play_headless(Rehearsal& rehearsal, const PlayOptions& options,
         if (!options.loop && options.seconds > 0.0 && elapsed >= options.seconds)
             break;
         if (player) {
-            std::optional<Rehearsal::NextPlayback> again;
-            const PlaybackLoop::Step next = loop.step(*player, bar, elapsed, [&] {
-                again = rehearsal.next_playback();
-                return again->in_seconds;
-            });
-            if (next == PlaybackLoop::Step::end)
+            if (loop.poll(rehearsal, elapsed) == PlaybackLoop::Step::end)
                 break;
-            if (next == PlaybackLoop::Step::start_again) {
-                loop.starting(*player);
-                rehearsal.start_player_at(again->frame);
-            }
         }
         std::this_thread::sleep_for(std::chrono::milliseconds(50));
     }

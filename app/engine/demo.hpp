@@ -61,6 +61,9 @@ public:
     /// how far from now the next playback would begin (asked once the playback has finished).
     Step step(const jack::MidiPlayer& player, double bar, double elapsed,
               const std::function<double()>& next_in);
+    /// step() for `rehearsal`'s player, which it must have; on start_again, also books the next
+    /// playback in tempo (Rehearsal::next_playback).
+    Step poll(Rehearsal& rehearsal, double elapsed);
 
 private:
     using Clock = std::chrono::steady_clock;
