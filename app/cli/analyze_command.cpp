@@ -48,9 +48,12 @@ named like "chord", "accompaniment", "robot" or "partner"):
   --split-key K           one piano: notes at or above MIDI key K are the human, below the partner
 
 bar grid (default: the human's first keystroke is beat 1 of bar 1, at the file's first tempo and
-time signature):
+time signature, and the bar lines follow the human's downbeats as a listening musician would: each
+lies a bar after the human's heavy beat of the bar before, the bar being the median of the human's
+last three bars):
   --bpm BPM               tempo, quarter notes per minute (1..1000)
   --beats-per-bar N       beats per bar (1..64)
+  --steady                bars at the steady tempo from the first keystroke on (a metronome's grid)
   --bar-lines FILE        explicit bar-line times in seconds (whitespace or comma separated)
 
 measures:
@@ -150,8 +153,8 @@ json summary_json(const m::Summary& s) {
 json settings_json(const m::TakeAnalysis& a) {
     const m::AnalyzerConfig& c = a.config;
     json grid;
-    if (c.grid.is_tempo())
-        grid = {{"kind", "tempo"},
+    if (c.grid.anchored_by_human())
+        grid = {{"kind", c.grid.follows_human() ? "following" : "tempo"},
                 {"bpm", c.grid.bpm()},
                 {"beats_per_bar", c.grid.beats_per_bar()},
                 {"anchor", "the human's first keystroke is beat 1 of bar 1"}};
@@ -292,14 +295,15 @@ m::AnalysisOptions pick_options(const Args& args, const midi::Sequence& take) {
     m::AnalysisOptions options;
     m::AnalyzerConfig& c = options.analyzer;
     if (const auto file = args.value("--bar-lines")) {
-        if (args.has("--bpm") || args.has("--beats-per-bar"))
-            throw UsageError("--bar-lines replaces --bpm and --beats-per-bar");
+        if (args.has("--bpm") || args.has("--beats-per-bar") || args.has("--steady"))
+            throw UsageError("--bar-lines replaces --bpm, --beats-per-bar and --steady");
         c.grid = m::BarGrid::from_lines(read_bar_lines(*file));
     } else {
         const double bpm = args.number_or("--bpm", take.tempo_map.front().bpm, 1, 1000);
         const int beats =
             static_cast<int>(args.number_or("--beats-per-bar", take.beats_per_bar, 1, 64));
-        c.grid = m::BarGrid::from_tempo(bpm, beats);
+        c.grid = args.has("--steady") ? m::BarGrid::from_tempo(bpm, beats)
+                                      : m::BarGrid::following(bpm, beats);
     }
     c.heavy_beat_tolerance = args.number_or("--tolerance", c.heavy_beat_tolerance, 0, 60);
     c.chord_spread = args.number_or("--chord-spread", c.chord_spread, 0, 10);
@@ -424,7 +428,7 @@ int analyze(std::span<char* const> argv) {
                      "--seed",
                      "--plot-width",
                      "--plot-height"},
-                    {"--help", "-h", "--no-plots"});
+                    {"--help", "-h", "--no-plots", "--steady"});
     if (args.has("--help") || args.has("-h")) {
         std::fputs(kUsage, stdout);
         return 0;

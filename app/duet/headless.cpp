@@ -154,13 +154,9 @@ int run_headless(const Arguments& args) {
     if (result.take_written) {
         // A note the recorder saw start and never saw end is still sounding: at the end of a
         // take (its last chord over) it is a stuck note.
-        const auto sounding = [](const std::vector<midi::Note>& notes) {
-            return std::count_if(notes.begin(), notes.end(),
-                                 [](const midi::Note& n) { return n.off <= n.on; });
-        };
-        std::printf("take: %zu melody notes, %zu chord notes, %td still sounding at the end\n",
+        std::printf("take: %zu melody notes, %zu chord notes, %zu still sounding at the end\n",
                     result.take.melody.size(), result.take.chords.size(),
-                    sounding(result.take.melody) + sounding(result.take.chords));
+                    result.take.still_sounding);
         for (const char* symbol : {"bars_measured", "mean_abs_tg", "si", "mae"})
             if (const auto it = result.take.meter.find(symbol); it != result.take.meter.end())
                 std::printf("meter: %s = %g\n", symbol, it->second);

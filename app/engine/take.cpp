@@ -8,6 +8,7 @@
 #include "synth/offline_render.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <fstream>
@@ -47,6 +48,21 @@ std::vector<midi::Note> notes_from(const std::vector<jack::MidiEvent>& events, j
         n.off += shift;
     }
     return notes;
+}
+
+/// Notes switched on and not (yet) off in `events`, by channel and key.
+std::size_t sounding_at_end(const std::vector<jack::MidiEvent>& events) {
+    std::array<std::array<bool, 128>, 16> on{};
+    for (const jack::MidiEvent& e : events) {
+        const std::uint8_t type = e.bytes[0] & 0xF0;
+        if (e.size < 3 || (type != 0x90 && type != 0x80))
+            continue;
+        on[e.bytes[0] & 0x0F][e.bytes[1] & 0x7F] = type == 0x90 && e.bytes[2] != 0;
+    }
+    std::size_t count = 0;
+    for (const auto& channel : on)
+        count += static_cast<std::size_t>(std::count(channel.begin(), channel.end(), true));
+    return count;
 }
 
 json metric(const metrics::Metric& m) {
@@ -144,6 +160,7 @@ RecordedTake TakeRecorder::take(jack_nframes_t start) {
     RecordedTake take;
     take.sample_rate = melody_.client().sample_rate();
     notes(start, take.melody, take.chords);
+    take.still_sounding = sounding_at_end(melody_events_) + sounding_at_end(chord_events_);
     if (const host::PluginInstance* meter = rehearsal_.meter())
         take.meter = Rehearsal::outputs(*meter);
     take.accompanist = Rehearsal::outputs(accompanist_of(rehearsal_));
@@ -193,7 +210,8 @@ TakeFiles write_take(const RecordedTake& take, const std::filesystem::path& dir)
     }
 
     metrics::AnalysisOptions options;
-    options.analyzer.grid = metrics::BarGrid::from_tempo(take.bpm, take.beats_per_bar);
+    // The bars the live meter measured: its grid follows the human, as the default analysis does.
+    options.analyzer.grid = metrics::BarGrid::following(take.bpm, take.beats_per_bar);
     const metrics::TakeAnalysis a = metrics::analyze_take(take.melody, take.chords, options);
     json bars = json::array();
     for (const auto& bar : a.bars)

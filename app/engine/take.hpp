@@ -29,6 +29,9 @@ struct RecordedTake {
     std::string melody_source;
     std::filesystem::path soundfont; ///< the synth's, for the WAV; empty: no WAV
     std::size_t events_lost = 0;     ///< recorder overflows and rejected events
+    /// Notes of either voice the recorders saw start and never saw end (a note that starts and
+    /// ends in one frame has ended).
+    std::size_t still_sounding = 0;
 };
 
 /// Records a take of a rehearsal: two MidiRecorders, opened as helper clients that capture()

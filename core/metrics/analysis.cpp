@@ -18,7 +18,7 @@ AnalyzerConfig fitted(AnalyzerConfig config, std::span<const midi::Note> human,
                       std::span<const midi::Note> partner) {
     config.keystroke_capacity = std::max({config.keystroke_capacity, human.size(), partner.size()});
     std::size_t bars = 1;
-    if (config.grid.is_tempo()) {
+    if (config.grid.anchored_by_human()) {
         double anchor = kMaxTime, latest = -kMaxTime;
         for (const auto& n : human)
             if (in_range(n.on))
@@ -29,7 +29,7 @@ AnalyzerConfig fitted(AnalyzerConfig config, std::span<const midi::Note> human,
                     latest = std::max(latest, n.on);
         if (latest >= anchor) {
             const double span =
-                (latest - anchor + config.heavy_beat_tolerance) / config.grid.bar_duration();
+                (latest - anchor + config.heavy_beat_tolerance) / config.grid.shortest_bar();
             bars = static_cast<std::size_t>(
                 std::min(std::floor(span) + 2.0, static_cast<double>(kMaxOfflineBars)));
         }

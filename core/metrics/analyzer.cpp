@@ -87,6 +87,10 @@ void Analyzer::reset() noexcept {
     now_ = -kInfinity;
     anchored_ = false;
     anchor_ = 0.0;
+    lines_placed_ = 0;
+    progressions_seen_ = 0;
+    last_anchor_ = 0.0;
+    last_anchor_bar_ = 0;
     finished_ = false;
     reached_ = reached_uncapped_ = closed_ = measured_ = 0;
     missing_[0] = missing_[1] = 0;
@@ -136,11 +140,13 @@ void Analyzer::finish() noexcept {
 
 void Analyzer::note_keystroke(int voice, double time) noexcept {
     voices_[voice].keystrokes.push_back(time); // within the reserved capacity
-    if (config_.grid.is_tempo() && !anchored_) {
+    if (config_.grid.anchored_by_human() && !anchored_) {
         if (voice == kPartner)
             return; // placed once the human's first keystroke fixes the grid
         anchored_ = true;
         anchor_ = time;
+        if (config_.grid.follows_human())
+            place_line(time);
         // A partner keystroke just before the human's first one can be bar 1's heavy beat.
         const auto& partner = voices_[kPartner].keystrokes;
         auto first_in_window = partner.end();
@@ -150,6 +156,7 @@ void Analyzer::note_keystroke(int voice, double time) noexcept {
         if (first_in_window != partner.end())
             mark_heavy_beat(kPartner, *first_in_window);
     }
+    place_lines_until(time);
     mark_heavy_beat(voice, time);
     note_reached(time);
 }
@@ -157,11 +164,80 @@ void Analyzer::note_keystroke(int voice, double time) noexcept {
 // ---- the grid -------------------------------------------------------------------------------
 
 double Analyzer::line_of(std::size_t number) const noexcept {
-    return config_.grid.line(number, anchor_);
+    if (!config_.grid.follows_human())
+        return config_.grid.line(number, anchor_);
+    if (number <= lines_placed_)
+        return bars_[number - 1].line;
+    // Not placed yet: where the current bar length would put it.
+    const double last = lines_placed_ > 0 ? bars_[lines_placed_ - 1].line : anchor_;
+    const std::size_t from = std::max<std::size_t>(lines_placed_, 1);
+    return last + static_cast<double>(number - from) * followed_bar();
+}
+
+double Analyzer::followed_bar() const noexcept {
+    const double written = config_.grid.bar_duration();
+    const std::size_t known = std::min(progressions_seen_, kFollowedProgressions);
+    double bar = written;
+    if (known > 0) {
+        double sorted[kFollowedProgressions];
+        std::copy_n(progressions_, known, sorted);
+        std::sort(sorted, sorted + known);
+        bar =
+            known % 2 == 1 ? sorted[known / 2] : 0.5 * (sorted[known / 2 - 1] + sorted[known / 2]);
+    }
+    return std::clamp(bar, kShortestFollowedBar * written, kLongestFollowedBar * written);
+}
+
+void Analyzer::place_line(double line) noexcept {
+    if (lines_placed_ < config_.bar_capacity)
+        bars_[lines_placed_++].line = line;
+}
+
+void Analyzer::place_lines_until(double time) noexcept {
+    if (!config_.grid.follows_human() || lines_placed_ == 0)
+        return;
+    const double tolerance = config_.heavy_beat_tolerance;
+    const auto& human = voices_[kHuman].keystrokes;
+    // Each bar whose window has closed places the next line, a bar after the human's keystroke
+    // nearest its own line (a grace note or an anticipation just before the downbeat does not
+    // drag the grid), or after its own line where the human did not play near it.
+    while (lines_placed_ < config_.bar_capacity &&
+           bars_[lines_placed_ - 1].line + tolerance < time) {
+        const std::size_t number = lines_placed_;
+        const double line = bars_[number - 1].line;
+        double anchor = line;
+        bool found = false;
+        for (auto it = std::lower_bound(human.begin(), human.end(), line - tolerance);
+             it != human.end() && *it <= line + tolerance; ++it)
+            if (!found || std::abs(*it - line) < std::abs(anchor - line)) {
+                anchor = *it;
+                found = true;
+            }
+        if (found) {
+            if (last_anchor_bar_ >= 1) {
+                progressions_[progressions_seen_ % kFollowedProgressions] =
+                    (anchor - last_anchor_) / static_cast<double>(number - last_anchor_bar_);
+                ++progressions_seen_;
+            }
+            last_anchor_ = anchor;
+            last_anchor_bar_ = number;
+        }
+        // Windows never overlap, however early the human struck.
+        place_line(std::max(anchor + followed_bar(), line + 2.0 * tolerance));
+    }
 }
 
 std::size_t Analyzer::bar_at(double time) const noexcept {
     const double tolerance = config_.heavy_beat_tolerance;
+    if (config_.grid.follows_human()) {
+        const auto placed = std::span(bars_).first(lines_placed_);
+        const auto it = std::partition_point(placed.begin(), placed.end(), [&](const BarState& b) {
+            return b.line < time - tolerance;
+        });
+        if (it == placed.end() || it->line > time + tolerance)
+            return 0;
+        return static_cast<std::size_t>(it - placed.begin()) + 1;
+    }
     if (config_.grid.is_tempo()) {
         const double nearest = std::round((time - anchor_) / config_.grid.bar_duration());
         if (nearest < 0.0)
@@ -189,11 +265,24 @@ void Analyzer::mark_heavy_beat(int voice, double time) noexcept {
 }
 
 void Analyzer::note_reached(double time) noexcept {
-    if (config_.grid.is_tempo() && !anchored_)
+    if (config_.grid.anchored_by_human() && !anchored_)
         return;
     const double tolerance = config_.heavy_beat_tolerance;
     std::size_t reached = 0;
-    if (config_.grid.is_tempo()) {
+    if (config_.grid.follows_human()) {
+        // Only the last placed line can lie ahead of the time (place_lines_until).
+        reached = lines_placed_;
+        if (reached > 0 && bars_[reached - 1].line - tolerance > time)
+            --reached;
+        if (reached == config_.bar_capacity) {
+            // Past the capacity no line is placed: count the bars at the current bar length.
+            const double beyond =
+                std::floor((time - bars_[reached - 1].line + tolerance) / followed_bar());
+            if (beyond >= 1.0)
+                reached +=
+                    static_cast<std::size_t>(std::min(beyond, static_cast<double>(kMaxTime)));
+        }
+    } else if (config_.grid.is_tempo()) {
         const double bars =
             std::floor((time - anchor_ + tolerance) / config_.grid.bar_duration()) + 1.0;
         reached = bars < 1.0 ? 0 : static_cast<std::size_t>(bars);
@@ -341,7 +430,7 @@ BarResult Analyzer::bar(std::size_t number) const noexcept {
         return all(Reason::not_yet_known);
     if (number > config_.grid.bar_limit())
         return all(Reason::beyond_grid);
-    if (!config_.grid.is_tempo() || anchored_)
+    if (!config_.grid.anchored_by_human() || anchored_)
         result.line = line_of(number);
     if (number > config_.bar_capacity)
         return all(Reason::past_capacity);
@@ -441,7 +530,7 @@ std::span<const double> Analyzer::keystrokes(Voice voice) const noexcept {
 }
 
 Metric Analyzer::first_line() const noexcept {
-    if (!config_.grid.is_tempo())
+    if (!config_.grid.anchored_by_human())
         return Metric::of(config_.grid.lines().front());
     if (anchored_)
         return Metric::of(anchor_);

@@ -146,6 +146,7 @@ public:
 
 private:
     struct BarState {
+        double line = 0.0; ///< a following grid's line, once placed
         double beat[2] = {0.0, 0.0};
         bool found[2] = {false, false};
         PhaseLockingSum samples; ///< samples whose human phase lies in this bar
@@ -167,6 +168,9 @@ private:
 
     static AnalyzerConfig validated(AnalyzerConfig config);
     double line_of(std::size_t number) const noexcept;
+    double followed_bar() const noexcept;
+    void place_line(double line) noexcept;
+    void place_lines_until(double time) noexcept;
     std::size_t bar_at(double time) const noexcept; ///< bar whose window holds time, 0: none
     bool partner_found(std::size_t number) const noexcept;
     void note_keystroke(int voice, double time) noexcept;
@@ -192,6 +196,11 @@ private:
     double now_;
     bool anchored_ = false;
     double anchor_ = 0.0;
+    std::size_t lines_placed_ = 0; ///< a following grid: bars 1..lines_placed_ have their lines
+    double progressions_[kFollowedProgressions] = {}; ///< the human's last bar progressions, s
+    std::size_t progressions_seen_ = 0;
+    double last_anchor_ = 0.0;        ///< the human keystroke the last placed line followed
+    std::size_t last_anchor_bar_ = 0; ///< its bar (0: none yet)
     bool finished_ = false;
     std::size_t reached_ = 0;          ///< bars reached, capped at the capacity
     std::size_t reached_uncapped_ = 0; ///< bars reached, ignoring the capacity

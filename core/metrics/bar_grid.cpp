@@ -9,6 +9,14 @@
 namespace duet::metrics {
 
 BarGrid BarGrid::from_tempo(double bpm, int beats_per_bar) {
+    return steady(Kind::tempo, bpm, beats_per_bar);
+}
+
+BarGrid BarGrid::following(double bpm, int beats_per_bar) {
+    return steady(Kind::following, bpm, beats_per_bar);
+}
+
+BarGrid BarGrid::steady(Kind kind, double bpm, int beats_per_bar) {
     if (!(bpm >= 1.0 && bpm <= 1000.0))
         throw std::invalid_argument("bar grid: tempo " + std::to_string(bpm) +
                                     " BPM is outside 1..1000");
@@ -16,6 +24,7 @@ BarGrid BarGrid::from_tempo(double bpm, int beats_per_bar) {
         throw std::invalid_argument("bar grid: " + std::to_string(beats_per_bar) +
                                     " beats per bar is outside 1..64");
     BarGrid grid;
+    grid.kind_ = kind;
     grid.bpm_ = bpm;
     grid.beats_ = beats_per_bar;
     return grid;
@@ -38,12 +47,14 @@ BarGrid BarGrid::from_lines(std::vector<double> lines) {
 }
 
 double BarGrid::bar_duration() const noexcept {
-    return is_tempo() ? 60.0 / bpm_ * beats_ : 0.0;
+    return anchored_by_human() ? 60.0 / bpm_ * beats_ : 0.0;
 }
 
 double BarGrid::shortest_bar() const noexcept {
     if (is_tempo())
         return bar_duration();
+    if (follows_human())
+        return kShortestFollowedBar * bar_duration();
     double shortest = std::numeric_limits<double>::infinity();
     for (std::size_t i = 1; i < lines_.size(); ++i)
         shortest = std::min(shortest, lines_[i] - lines_[i - 1]);
@@ -51,11 +62,11 @@ double BarGrid::shortest_bar() const noexcept {
 }
 
 std::size_t BarGrid::bar_limit() const noexcept {
-    return is_tempo() ? std::numeric_limits<std::size_t>::max() : lines_.size();
+    return anchored_by_human() ? std::numeric_limits<std::size_t>::max() : lines_.size();
 }
 
 double BarGrid::line(std::size_t number, double anchor) const noexcept {
-    if (is_tempo())
+    if (anchored_by_human())
         return anchor + static_cast<double>(number - 1) * bar_duration();
     return lines_[number - 1];
 }

@@ -90,10 +90,10 @@ float Meter::control(PortIndex port, float fallback) const noexcept {
 
 GridSettings Meter::wanted_settings() const noexcept {
     const GridSettings defaults;
-    return grid_settings(
-        control(port_tempo, static_cast<float>(defaults.tempo_bpm)),
-        control(port_beats_per_bar, static_cast<float>(defaults.beats_per_bar)),
-        control(port_tolerance, static_cast<float>(defaults.heavy_beat_tolerance)));
+    return grid_settings(control(port_tempo, static_cast<float>(defaults.tempo_bpm)),
+                         control(port_beats_per_bar, static_cast<float>(defaults.beats_per_bar)),
+                         control(port_tolerance, static_cast<float>(defaults.heavy_beat_tolerance)),
+                         control(port_grid, defaults.follow_human ? grids::follow : grids::steady));
 }
 
 void Meter::set_output(PortIndex port, float value) noexcept {

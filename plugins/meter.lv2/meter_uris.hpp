@@ -66,6 +66,7 @@ inline constexpr const char* sae = "sae";
 inline constexpr const char* entropy = "entropy";
 inline constexpr const char* bars_measured = "bars_measured";
 inline constexpr const char* valid = "valid";
+inline constexpr const char* grid = "grid";
 } // namespace symbols
 
 /// Values of the `mode` control.
@@ -73,6 +74,12 @@ namespace modes {
 inline constexpr float two_inputs = 0.0f; ///< human_in and partner_in
 inline constexpr float split = 1.0f;      ///< piano_in: keys >= split_key human, below partner
 } // namespace modes
+
+/// Values of the `grid` control.
+namespace grids {
+inline constexpr float follow = 0.0f; ///< the bar lines follow the human's downbeats
+inline constexpr float steady = 1.0f; ///< a steady tempo from the human's first keystroke
+} // namespace grids
 
 /// Bits of the `valid` output: set when the output of that name holds a measured value. An output
 /// without a value reads 0 (LV2 hosts handle NaN badly).

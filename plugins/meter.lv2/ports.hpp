@@ -24,6 +24,7 @@ enum PortIndex : std::uint32_t {
     port_entropy,       ///< control out: entropy of the keystroke deviations, bits
     port_bars_measured, ///< control out: complete bars with heavy beats of both voices
     port_valid,         ///< control out: valid_bits of the outputs holding values
+    port_grid,          ///< control in: grids::follow or grids::steady
     port_count
 };
 

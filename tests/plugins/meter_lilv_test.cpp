@@ -103,7 +103,8 @@ TEST(MeterBundle, LoadsFromLv2PathAsDuetMeterWithItsPorts) {
         symbols::tempo,    symbols::beats_per_bar, symbols::tolerance,
         symbols::reset,    symbols::last_tg,       symbols::mean_abs_tg,
         symbols::si,       symbols::mae,           symbols::sae,
-        symbols::entropy,  symbols::bars_measured, symbols::valid};
+        symbols::entropy,  symbols::bars_measured, symbols::valid,
+        symbols::grid};
     ASSERT_EQ(lilv_plugin_get_num_ports(plugin), expected.size());
     for (std::uint32_t i = 0; i < expected.size(); ++i) {
         const LilvPort* port = lilv_plugin_get_port_by_index(plugin, i);

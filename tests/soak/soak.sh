@@ -7,7 +7,9 @@
 #     which are the machine's: the dummy backend's timer woke late);
 #   - resident memory after the first minute and at most after it (flat: within 5 %);
 #   - notes still sounding once the player has stopped and the last chord is over (stuck notes);
-#   - the bars the meter measured against the bars the human played.
+#   - the bars the meter measured against the bars both played: every bar the human played but
+#     the first of each playback, which has no chord (the accompanist's chord for a bar comes
+#     from the bar before it, and a playback comes in after a bar's rest).
 # Exits 1 when a goal is missed, 2 on a usage error.
 #
 # usage: soak.sh DUET_EXECUTABLE MINUTES OUT_DIR
@@ -91,9 +93,11 @@ problems=()
     problems+=("$late_cycles cycles missed their deadline, with $client_xruns of Duet's clients unfinished")
 awk -v g="$growth" 'BEGIN { exit !(g <= 5.0) }' || problems+=("resident memory grew $growth %")
 [ "${sounding:-1}" -eq 0 ] || problems+=("${sounding:-?} notes still sounding at the end")
-[ -n "$bars_measured" ] && [ -n "$bars_played" ] &&
-    awk -v m="$bars_measured" -v p="$bars_played" 'BEGIN { exit !(m >= p) }' ||
-    problems+=("the meter measured ${bars_measured:-?} of ${bars_played:-?} bars")
+bars_together=""
+[ -n "$bars_played" ] && [ -n "$playbacks" ] && bars_together=$((bars_played - playbacks))
+[ -n "$bars_measured" ] && [ -n "$bars_together" ] &&
+    awk -v m="$bars_measured" -v p="$bars_together" 'BEGIN { exit !(m >= p) }' ||
+    problems+=("the meter measured ${bars_measured:-?} of the ${bars_together:-?} bars both played")
 
 {
     echo "# Soak: $minutes minutes"
@@ -112,7 +116,8 @@ awk -v g="$growth" 'BEGIN { exit !(g <= 5.0) }' || problems+=("resident memory g
     echo "| resident memory, most after that | $((rss_max / 1024)) MiB (+$growth %) | ≤ +5 % |"
     echo "| resident memory at the end | $((rss_last / 1024)) MiB | |"
     echo "| playbacks of the melody | ${playbacks:-?} | |"
-    echo "| bars played / measured by the meter | ${bars_played:-?} / ${bars_measured:-?} | all |"
+    echo "| bars the human played / both played (all but each playback's first) | ${bars_played:-?} / ${bars_together:-?} | |"
+    echo "| bars measured by the meter | ${bars_measured:-?} | all that both played |"
     echo "| notes still sounding at the end | ${sounding:-?} | 0 |"
     echo
     echo "Each client's process callback, by the wall clock (duet's \"process:\" lines):"

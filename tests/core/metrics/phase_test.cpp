@@ -1,4 +1,5 @@
 #include "metrics/phase.hpp"
+#include "take_builder.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -11,10 +12,7 @@
 namespace duet::metrics {
 namespace {
 
-/// A uniform number in [0, 1) from the generator's top 53 bits (the same on every platform).
-double unit(std::mt19937_64& rng) {
-    return static_cast<double>(rng() >> 11) * 0x1p-53;
-}
+using test::unit;
 
 TEST(PhaseLocking, ConstantDifferenceIsOne) {
     // e^{i(φH − φR)} is the same unit vector every time: |mean| = 1.

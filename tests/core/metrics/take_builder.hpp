@@ -5,11 +5,17 @@
 #include "midi/note.hpp"
 
 #include <cmath>
+#include <random>
 #include <vector>
 
 #include <gtest/gtest.h>
 
 namespace duet::metrics::test {
+
+/// A uniform number in [0, 1) from the generator's top 53 bits (the same on every platform).
+inline double unit(std::mt19937_64& rng) {
+    return static_cast<double>(rng() >> 11) * 0x1p-53;
+}
 
 /// Notes at the given onsets (100 ms long, middle C).
 inline std::vector<midi::Note> notes_at(const std::vector<double>& onsets, int pitch = 60) {

@@ -1,4 +1,5 @@
 #include "metrics/transfer_entropy.hpp"
+#include "take_builder.hpp"
 
 #include <cmath>
 #include <optional>
@@ -11,11 +12,9 @@
 namespace duet::metrics {
 namespace {
 
-using Series = std::vector<std::optional<double>>;
+using test::unit;
 
-double unit(std::mt19937_64& rng) {
-    return static_cast<double>(rng() >> 11) * 0x1p-53;
-}
+using Series = std::vector<std::optional<double>>;
 
 Series series(std::initializer_list<double> values) {
     return Series(values.begin(), values.end());
