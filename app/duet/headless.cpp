@@ -171,12 +171,18 @@ int run_headless(const Arguments& args) {
                         player->playbacks(), bars, player->playbacks() * bars,
                         player->late_events(), player->dropped_events());
         }
-        // Each client's own work per period: where a late cycle's time went.
-        for (const auto& [name, t] : rehearsal.process_timings()) {
-            std::printf("process: %s: mean %.3f ms, longest %.3f ms, %llu of %llu periods over\n",
-                        name.c_str(), t.mean * 1e3, t.longest * 1e3,
-                        static_cast<unsigned long long>(t.over_period),
-                        static_cast<unsigned long long>(t.calls));
+        // Each client's callbacks: their own work (the thread's CPU time), which can make a
+        // cycle late, and their wall time, which includes waiting for the machine.
+        auto timings = rehearsal.process_timings();
+        timings.insert(timings.end(), result.recorder_timings.begin(),
+                       result.recorder_timings.end());
+        for (const auto& [name, t] : timings) {
+            std::printf("process: %s: %llu periods; work mean %.3f ms, longest %.3f ms, %llu "
+                        "over; %llu blocked; wall mean %.3f ms, longest %.3f ms, %llu over\n",
+                        name.c_str(), static_cast<unsigned long long>(t.calls), t.work.mean * 1e3,
+                        t.work.longest * 1e3, static_cast<unsigned long long>(t.work.over_period),
+                        static_cast<unsigned long long>(t.blocked), t.wall.mean * 1e3,
+                        t.wall.longest * 1e3, static_cast<unsigned long long>(t.wall.over_period));
         }
         std::printf("wrote %s\nwrote %s\n", result.files.midi.string().c_str(),
                     result.files.json.string().c_str());

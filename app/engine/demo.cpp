@@ -140,6 +140,7 @@ PlayResult play_headless(Rehearsal& rehearsal, const PlayOptions& options,
     result.completed = true;
     if (recorder) {
         result.take = recorder->take(start);
+        result.recorder_timings = recorder->process_timings();
         result.files = write_take(result.take, options.take_dir);
         result.take_written = true;
     }

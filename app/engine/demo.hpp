@@ -80,6 +80,8 @@ struct PlayResult {
     bool take_written = false;
     TakeFiles files;
     RecordedTake take;
+    /// The take recorders' process callbacks (empty without a take).
+    std::vector<std::pair<std::string, jack::ProcessTiming>> recorder_timings;
 };
 
 /// Runs an open rehearsal headless: starts the player (when there is one), waits as `options`

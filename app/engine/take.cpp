@@ -156,6 +156,11 @@ void TakeRecorder::forget_before(jack_nframes_t frame) {
         events->erase(std::remove_if(events->begin(), events->end(), earlier), events->end());
 }
 
+std::vector<std::pair<std::string, jack::ProcessTiming>> TakeRecorder::process_timings() const {
+    return {{melody_.client().name(), melody_.client().process_timing()},
+            {chords_.client().name(), chords_.client().process_timing()}};
+}
+
 RecordedTake TakeRecorder::take(jack_nframes_t start) {
     RecordedTake take;
     take.sample_rate = melody_.client().sample_rate();

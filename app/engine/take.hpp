@@ -72,6 +72,8 @@ public:
     void forget_before(jack_nframes_t frame);
     /// The current frame time, to start a take from, and the server's sample rate.
     jack_nframes_t now() { return chords_.client().frame_time(); }
+    /// The two recorders' process callbacks (Rehearsal::process_timings for the rest).
+    std::vector<std::pair<std::string, jack::ProcessTiming>> process_timings() const;
     double sample_rate() { return chords_.client().sample_rate(); }
 
 private:

@@ -5,6 +5,9 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
+
+#include <sys/resource.h>
 
 namespace duet::jack {
 namespace {
@@ -83,33 +86,72 @@ void Client::on_shutdown(jack_status_t, const char* reason, void* self) noexcept
     client.alive_.store(false, std::memory_order_release);
 }
 
+namespace {
+/// This thread's CPU time, ns (0 where the clock cannot be read).
+std::uint64_t thread_cpu_ns() noexcept {
+    timespec now{};
+    if (clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now) != 0)
+        return 0;
+    return static_cast<std::uint64_t>(now.tv_sec) * 1'000'000'000u +
+           static_cast<std::uint64_t>(now.tv_nsec);
+}
+
+/// The times this thread has given up the CPU on its own (blocked, slept), so far.
+long voluntary_switches() noexcept {
+    rusage usage{};
+    return getrusage(RUSAGE_THREAD, &usage) == 0 ? usage.ru_nvcsw : 0;
+}
+} // namespace
+
+void Client::CallbackClock::add(std::uint64_t took_ns, double period_ns) noexcept {
+    // One writer: plain loads and stores of the atomics, no read-modify-write.
+    const auto relaxed = std::memory_order_relaxed;
+    busy_ns.store(busy_ns.load(relaxed) + took_ns, relaxed);
+    if (took_ns > longest_ns.load(relaxed))
+        longest_ns.store(took_ns, relaxed);
+    if (static_cast<double>(took_ns) > period_ns)
+        over_period.store(over_period.load(relaxed) + 1, relaxed);
+}
+
+CallbackTimes Client::CallbackClock::read(std::uint64_t calls) const noexcept {
+    CallbackTimes times;
+    times.over_period = over_period.load(std::memory_order_relaxed);
+    times.longest = static_cast<double>(longest_ns.load(std::memory_order_relaxed)) * 1e-9;
+    if (calls > 0)
+        times.mean = static_cast<double>(busy_ns.load(std::memory_order_relaxed)) * 1e-9 /
+                     static_cast<double>(calls);
+    return times;
+}
+
 int Client::on_process(jack_nframes_t frames, void* self) noexcept {
     auto* client = static_cast<Client*>(self);
     const auto began = std::chrono::steady_clock::now();
+    const long switches_before = voluntary_switches();
+    const std::uint64_t cpu_began = thread_cpu_ns();
     client->handler_->process(frames);
+    const std::uint64_t cpu_took = thread_cpu_ns() - cpu_began;
+    if (voluntary_switches() != switches_before)
+        client->blocked_.store(client->blocked_.load(std::memory_order_relaxed) + 1,
+                               std::memory_order_relaxed);
     const auto took =
         static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(
                                        std::chrono::steady_clock::now() - began)
                                        .count());
-    // One writer: plain loads and stores of the atomics, no read-modify-write.
-    const auto relaxed = std::memory_order_relaxed;
-    client->busy_ns_.store(client->busy_ns_.load(relaxed) + took, relaxed);
-    if (took > client->longest_ns_.load(relaxed))
-        client->longest_ns_.store(took, relaxed);
-    if (static_cast<double>(took) > client->period_ns_per_frame_ * static_cast<double>(frames))
-        client->over_period_.store(client->over_period_.load(relaxed) + 1, relaxed);
-    client->calls_.store(client->calls_.load(relaxed) + 1, std::memory_order_release);
+    const double period_ns = client->period_ns_per_frame_ * static_cast<double>(frames);
+    client->wall_.add(took, period_ns);
+    client->work_.add(cpu_took, period_ns);
+    // Published last, so that a reader's mean never counts a call whose time is not yet added.
+    client->calls_.store(client->calls_.load(std::memory_order_relaxed) + 1,
+                         std::memory_order_release);
     return 0;
 }
 
 ProcessTiming Client::process_timing() const noexcept {
     ProcessTiming timing;
     timing.calls = calls_.load(std::memory_order_acquire);
-    timing.over_period = over_period_.load(std::memory_order_relaxed);
-    timing.longest = static_cast<double>(longest_ns_.load(std::memory_order_relaxed)) * 1e-9;
-    if (timing.calls > 0)
-        timing.mean = static_cast<double>(busy_ns_.load(std::memory_order_relaxed)) * 1e-9 /
-                      static_cast<double>(timing.calls);
+    timing.wall = wall_.read(timing.calls);
+    timing.work = work_.read(timing.calls);
+    timing.blocked = blocked_.load(std::memory_order_relaxed);
     return timing;
 }
 

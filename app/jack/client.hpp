@@ -40,13 +40,25 @@ private:
     jack_port_t* port_;
 };
 
-/// How long a client's process callbacks took, by the wall clock from their first line to their
-/// last (time the thread was preempted included), since it was activated.
-struct ProcessTiming {
-    std::uint64_t calls = 0;
+/// How long a client's process callbacks took, measured one way (CallbackClock).
+struct CallbackTimes {
     std::uint64_t over_period = 0; ///< callbacks that took longer than their period
     double longest = 0.0;          ///< s
     double mean = 0.0;             ///< s
+};
+
+/// How long a client's process callbacks took since it was activated, two ways:
+/// - `wall`: by the wall clock from their first line to their last, time the thread was not
+///   running (preempted, or its virtual CPU stalled) included;
+/// - `work`: by the thread's own CPU clock, the callback's work alone.
+/// A callback whose work overran its period, or that blocked (`blocked`: it waited for a lock,
+/// for I/O, for a page brought in), made its cycle late itself; one that overran only by the wall
+/// clock was kept from running by the machine.
+struct ProcessTiming {
+    std::uint64_t calls = 0;
+    CallbackTimes wall;
+    CallbackTimes work;
+    std::uint64_t blocked = 0; ///< callbacks in which the thread gave up the CPU on its own
 };
 
 /// A JACK client: opened on construction (never starting a server), closed on destruction.
@@ -130,10 +142,18 @@ private:
     // The process thread's timing: written by it alone, read by any thread.
     ProcessHandler* handler_ = nullptr;
     double period_ns_per_frame_ = 0.0;
+    /// One clock's sums, written by the process thread only, read by any.
+    struct CallbackClock {
+        std::atomic<std::uint64_t> over_period{0};
+        std::atomic<std::uint64_t> busy_ns{0};
+        std::atomic<std::uint64_t> longest_ns{0};
+        void add(std::uint64_t took_ns, double period_ns) noexcept;
+        CallbackTimes read(std::uint64_t calls) const noexcept;
+    };
     std::atomic<std::uint64_t> calls_{0};
-    std::atomic<std::uint64_t> over_period_{0};
-    std::atomic<std::uint64_t> busy_ns_{0};
-    std::atomic<std::uint64_t> longest_ns_{0};
+    std::atomic<std::uint64_t> blocked_{0};
+    CallbackClock wall_;
+    CallbackClock work_;
     static int on_process(jack_nframes_t frames, void* self) noexcept;
     std::array<char, 256> shutdown_reason_{}; // written by on_shutdown before alive_ turns false
 };

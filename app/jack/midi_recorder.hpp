@@ -32,6 +32,7 @@ public:
     MidiRecorder& operator=(const MidiRecorder&) = delete;
 
     Client& client() { return client_; }
+    const Client& client() const { return client_; }
     /// Full name of the input port, "client:midi_in".
     std::string port_name() const { return port_.name(); }
 

@@ -1,10 +1,13 @@
 // duet::jack::Client against a missing server, a live one and one that shuts down underneath it.
-#include "support/eventually.hpp"
 #include "jack/client.hpp"
 #include "jack/midi_player.hpp"
 #include "jack/midi_recorder.hpp"
+#include "support/eventually.hpp"
 #include "support/jack_server.hpp"
 
+#include <atomic>
+#include <cstdint>
+#include <ctime>
 #include <string>
 
 #include <gmock/gmock.h>
@@ -64,6 +67,57 @@ TEST(JackClient, MarksItselfDeadWhenTheServerShutsDown) {
     EXPECT_THROW(recorder.client().frame_time(), JackError);
     EXPECT_THROW(recorder.client().connect("a:b", "c:d"), JackError);
     // Leaving the scope closes the dead client and deactivates the recorder without a server.
+}
+
+// A handler that, in one chosen period, works for two periods' worth of CPU time, and in another
+// sleeps a millisecond (gives up the CPU on its own); the other periods do nothing.
+class WorkAndSleep final : public ProcessHandler {
+public:
+    explicit WorkAndSleep(double period_s) : period_s_(period_s) {}
+    void process(jack_nframes_t) noexcept override {
+        const std::uint64_t call = calls_.load(std::memory_order_relaxed) + 1;
+        if (call == kWorkCall) {
+            timespec began{}, now{};
+            clock_gettime(CLOCK_THREAD_CPUTIME_ID, &began);
+            do
+                clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+            while ((now.tv_sec - began.tv_sec) + (now.tv_nsec - began.tv_nsec) * 1e-9 <
+                   2.0 * period_s_);
+        } else if (call == kSleepCall) {
+            usleep(1000);
+        }
+        calls_.store(call, std::memory_order_release);
+    }
+    std::uint64_t calls() const { return calls_.load(std::memory_order_acquire); }
+    static constexpr std::uint64_t kWorkCall = 20;
+    static constexpr std::uint64_t kSleepCall = 40;
+
+private:
+    double period_s_;
+    std::atomic<std::uint64_t> calls_{0};
+};
+
+TEST(JackClient, TimesItsCallbacksWorkApartFromWaiting) {
+    test::JackServer server;
+    Client client(server.client_name("timed"), server.name());
+    const double period = static_cast<double>(client.buffer_size()) / client.sample_rate();
+    WorkAndSleep handler(period);
+    client.activate(handler);
+    ASSERT_TRUE(test::eventually([&] { return handler.calls() > WorkAndSleep::kSleepCall + 10; }));
+    client.deactivate();
+    const ProcessTiming timing = client.process_timing();
+    EXPECT_GE(timing.calls, WorkAndSleep::kSleepCall + 10);
+    // The working callback overran its period by its own CPU time, and so by the wall clock.
+    EXPECT_GE(timing.work.over_period, 1u);
+    EXPECT_GE(timing.work.longest, 2.0 * period);
+    EXPECT_GE(timing.wall.over_period, 1u);
+    EXPECT_GE(timing.wall.longest, 2.0 * period);
+    // The sleeping one gave up the CPU on its own.
+    EXPECT_GE(timing.blocked, 1u);
+    // The rest did nothing: over 50 and more calls the mean work is about 2/50 of a period; and
+    // each callback's CPU time lies within its wall time.
+    EXPECT_LT(timing.work.mean, 0.2 * period);
+    EXPECT_LE(timing.work.mean, timing.wall.mean);
 }
 
 } // namespace

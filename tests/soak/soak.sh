@@ -3,8 +3,11 @@
 # session, its player looping the melody, the arm simulated, the meter on, the take recorded. While
 # it plays, duet's resident memory is sampled; afterwards the server's log, duet's report and the
 # take give the figures, written to OUT_DIR/soak.md:
-#   - xruns that the server blames on one of Duet's clients (and those of the driver itself,
-#     which are the machine's: the dummy backend's timer woke late);
+#   - late cycles caused by Duet's clients: process callbacks whose own work (their thread's CPU
+#     time) overran the period, or that blocked (gave up the CPU on their own: a lock, I/O, a
+#     page brought in). The cycles jackd reports late, and the clients it lists as unfinished in
+#     them, are reported beside: those include every client the machine did not run in time
+#     (jackd names each client after a late one; the dummy backend's own timer wakes late);
 #   - resident memory after the first minute and at most after it (flat: within 5 %);
 #   - notes still sounding once the player has stopped and the last chord is over (stuck notes);
 #   - the bars the meter measured against the bars both played: every bar the human played but
@@ -87,10 +90,15 @@ bars_measured=$(field 'meter: bars_measured')
 sounding=$(sed -nE 's/^take: .*, ([0-9]+) still sounding at the end$/\1/p' "$out/duet.log")
 playbacks=$(sed -nE 's/^player: ([0-9]+) playbacks.*/\1/p' "$out/duet.log")
 bars_played=$(sed -nE 's/^player: .* ([0-9]+) bars played.*/\1/p' "$out/duet.log")
+# duet's "process:" lines: NAME: N periods; work mean X ms, longest Y ms, O over; B blocked; wall ...
+process_re='^process: (.*): ([0-9]+) periods; work mean ([0-9.]+) ms, longest ([0-9.]+) ms, ([0-9]+) over; ([0-9]+) blocked; wall mean ([0-9.]+) ms, longest ([0-9.]+) ms, ([0-9]+) over$'
+duet_overruns=$(sed -nE "s/$process_re/\5 \6/p" "$out/duet.log" | awk '{ n += $1 + $2 } END { print n + 0 }')
+clients_timed=$(grep -cE "$process_re" "$out/duet.log" || true)
 
 problems=()
-[ "$client_xruns" -eq 0 ] ||
-    problems+=("$late_cycles cycles missed their deadline, with $client_xruns of Duet's clients unfinished")
+[ "$clients_timed" -gt 0 ] || problems+=("duet reported no process timing")
+[ "$duet_overruns" -eq 0 ] ||
+    problems+=("$duet_overruns of Duet's process callbacks overran their period by their own work or blocked")
 awk -v g="$growth" 'BEGIN { exit !(g <= 5.0) }' || problems+=("resident memory grew $growth %")
 [ "${sounding:-1}" -eq 0 ] || problems+=("${sounding:-?} notes still sounding at the end")
 bars_together=""
@@ -107,8 +115,9 @@ bars_together=""
     echo
     echo "| figure | value | goal |"
     echo "| --- | ---: | --- |"
-    echo "| cycles that missed their deadline (jackd's \"Process error\") | $late_cycles | 0 |"
-    echo "| clients not finished in them, Duet's (lines of jackd's log) | $client_xruns | 0 |"
+    echo "| Duet's callbacks that overran by their own work, or blocked (late cycles Duet caused) | $duet_overruns | 0 |"
+    echo "| cycles that missed their deadline (jackd's \"Process error\") | $late_cycles | |"
+    echo "| clients jackd lists unfinished in them, Duet's | $client_xruns | |"
     echo "| by client | ${blamed:-none} | |"
     echo "| xruns blamed on other clients | $other_client_xruns | |"
     echo "| driver xruns (the machine: the dummy timer woke late) | $driver_xruns | |"
@@ -120,12 +129,13 @@ bars_together=""
     echo "| bars measured by the meter | ${bars_measured:-?} | all that both played |"
     echo "| notes still sounding at the end | ${sounding:-?} | 0 |"
     echo
-    echo "Each client's process callback, by the wall clock (duet's \"process:\" lines):"
+    echo "Each client's process callbacks (duet's \"process:\" lines): their work by the thread's CPU"
+    echo "clock, and their length by the wall clock (waiting for the machine included); \"over\":"
+    echo "callbacks longer than their period."
     echo
-    echo "| client | mean | longest | periods over their length |"
-    echo "| --- | ---: | ---: | ---: |"
-    sed -nE 's/^process: (.*): mean ([0-9.]+ ms), longest ([0-9.]+ ms), ([0-9]+ of [0-9]+) periods over$/| \1 | \2 | \3 | \4 |/p' \
-        "$out/duet.log"
+    echo "| client | periods | work: mean | longest | over | blocked | wall: mean | longest | over |"
+    echo "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"
+    sed -nE "s/$process_re/| \1 | \2 | \3 ms | \4 ms | \5 | \6 | \7 ms | \8 ms | \9 |/p" "$out/duet.log"
 } >"$out/soak.md"
 cat "$out/soak.md"
 if [ ${#problems[@]} -gt 0 ]; then
