@@ -15,9 +15,43 @@ void clear_input_sequence(LV2_Atom_Sequence* sequence, const AtomUrids& urids) n
     sequence->body.pad = 0;
 }
 
+bool append_position(LV2_Atom_Sequence* sequence, std::uint32_t capacity, std::int64_t frame,
+                     const AtomUrids& urids) noexcept {
+    // The event: its frame, then an atom:Object of two properties (a Long and a Float, padded).
+    struct Position {
+        LV2_Atom_Event event;
+        LV2_Atom_Object_Body object;
+        LV2_Atom_Property_Body frame_key;
+        std::int64_t frame;
+        LV2_Atom_Property_Body speed_key;
+        float speed;
+        float padding;
+    };
+    static_assert(sizeof(Position) == 72);
+    const std::uint64_t used = sizeof(LV2_Atom) + std::uint64_t{sequence->atom.size};
+    if (used + sizeof(Position) > capacity)
+        return false;
+    Position position{};
+    position.event.time.frames = 0;
+    position.event.body.type = urids.object;
+    // The object's size counts its last property's padding, as LV2's forge writes it.
+    position.event.body.size =
+        static_cast<std::uint32_t>(sizeof(Position) - sizeof(LV2_Atom_Event));
+    position.object.id = 0;
+    position.object.otype = urids.time_position;
+    position.frame_key.key = urids.time_frame;
+    position.frame_key.value = {sizeof(std::int64_t), urids.long_number};
+    position.frame = frame;
+    position.speed_key.key = urids.time_speed;
+    position.speed_key.value = {sizeof(float), urids.float_number};
+    position.speed = 1.0f;
+    std::memcpy(reinterpret_cast<std::uint8_t*>(sequence) + used, &position, sizeof position);
+    sequence->atom.size += static_cast<std::uint32_t>(sizeof position);
+    return true;
+}
+
 void jack_to_sequence(void* jack_buffer, LV2_Atom_Sequence* sequence, std::uint32_t capacity,
                       const AtomUrids& urids, MidiCounts& counts) noexcept {
-    clear_input_sequence(sequence, urids);
     if (jack_buffer == nullptr)
         return;
     const jack_nframes_t count = jack_midi_get_event_count(jack_buffer);

@@ -12,6 +12,7 @@
 #include <lv2/buf-size/buf-size.h>
 #include <lv2/midi/midi.h>
 #include <lv2/options/options.h>
+#include <lv2/time/time.h>
 #include <lv2/worker/worker.h>
 
 namespace duet::host {
@@ -64,8 +65,10 @@ PluginInstance::PluginInstance(World& world, const std::string& uri, InstanceOpt
       client_(client_name_for(options_.client_name, name_), options_.server),
       controls_(std::max<std::size_t>(options_.control_queue, 1)) {
     UridMap& urids = world_.urids();
-    atom_urids_ = {urids.map(LV2_ATOM__Sequence), urids.map(LV2_ATOM__Chunk),
-                   urids.map(LV2_MIDI__MidiEvent)};
+    atom_urids_ = {
+        urids.map(LV2_ATOM__Sequence), urids.map(LV2_ATOM__Chunk), urids.map(LV2_MIDI__MidiEvent),
+        urids.map(LV2_ATOM__Object),   urids.map(LV2_ATOM__Long),  urids.map(LV2_ATOM__Float),
+        urids.map(LV2_TIME__Position), urids.map(LV2_TIME__frame), urids.map(LV2_TIME__speed)};
     atom_float_ = urids.map(LV2_ATOM__Float);
 
     const std::size_t count = ports_.size();
@@ -217,11 +220,13 @@ void PluginInstance::silence_outputs(jack_nframes_t frames, bool all_notes_off) 
 }
 
 void PluginInstance::skip_period(jack_nframes_t frames) noexcept {
+    clock_known_ = false; // the plugin misses this period: tell it where the clock is next
     silence_outputs(frames, false);
     skipped_.fetch_add(1, std::memory_order_relaxed);
 }
 
 void PluginInstance::bypass_period(jack_nframes_t frames) noexcept {
+    clock_known_ = false; // the plugin misses this period: tell it where the clock is next
     while (const std::optional<ControlChange> change = controls_.try_pop())
         control_values_[change->index] = change->value;
     // All Notes Off in the first bypassed period only.
@@ -244,6 +249,20 @@ void PluginInstance::process(jack_nframes_t frames) noexcept {
     }
     bypassing_ = false;
     const PluginLog::AudioThreadScope audio_thread;
+    // The host's clock is JACK's frame time, which the MIDI of every client is stamped in,
+    // counted in 64 bits. When it is not where the plugin's last period left it (the first
+    // period, cycles the driver skipped, periods this plugin missed), the plugin is told where
+    // it is: a time:Position on each input that takes one.
+    const jack_nframes_t period_start = jack_last_frame_time(client_.handle());
+    if (clock_started_)
+        clock_ += static_cast<std::int32_t>(period_start - last_period_start_);
+    else
+        clock_ = period_start;
+    const bool clock_moved =
+        !clock_started_ || !clock_known_ || period_start != last_period_start_ + last_frames_;
+    clock_started_ = clock_known_ = true;
+    last_period_start_ = period_start;
+    last_frames_ = frames;
     LilvInstance* instance = instance_.get();
 
     while (const std::optional<ControlChange> change = controls_.try_pop())
@@ -261,11 +280,15 @@ void PluginInstance::process(jack_nframes_t frames) noexcept {
             if (port.is_output())
                 prepare_output_sequence(sequence(port.index), atom_capacity_[port.index],
                                         atom_urids_);
-            else if (jack_port)
-                jack_to_sequence(jack_port->buffer(frames), sequence(port.index),
-                                 atom_capacity_[port.index], atom_urids_, counts);
-            else
+            else {
                 clear_input_sequence(sequence(port.index), atom_urids_);
+                if (clock_moved && port.time_position)
+                    append_position(sequence(port.index), atom_capacity_[port.index], clock_,
+                                    atom_urids_);
+                if (jack_port)
+                    jack_to_sequence(jack_port->buffer(frames), sequence(port.index),
+                                     atom_capacity_[port.index], atom_urids_, counts);
+            }
             break;
         default:
             break;

@@ -239,6 +239,13 @@ private:
     std::atomic<bool> in_process_{false};
     std::atomic<bool> bypass_{false};
     bool bypassing_ = false; ///< the process thread's: the last period was bypassed
+    // The process thread's: the host's clock (JACK's frame time in 64 bits) and whether the
+    // plugin ran the last period, so knows where the clock is.
+    bool clock_started_ = false;
+    bool clock_known_ = false;
+    std::int64_t clock_ = 0;
+    jack_nframes_t last_period_start_ = 0;
+    jack_nframes_t last_frames_ = 0;
     std::atomic<std::uint64_t> periods_{0};
     std::atomic<std::uint64_t> skipped_{0};
     std::atomic<std::size_t> midi_dropped_{0};

@@ -52,6 +52,8 @@ std::vector<PortInfo> describe_ports(const World& world, const LilvPlugin* plugi
         info.kind = kind_of(nodes, plugin, port);
         info.midi =
             info.kind == PortKind::atom && lilv_port_supports_event(plugin, port, nodes.midi_event);
+        info.time_position = info.kind == PortKind::atom && info.is_input() &&
+                             lilv_port_supports_event(plugin, port, nodes.time_position);
         info.connection_optional =
             lilv_port_has_property(plugin, port, nodes.lv2_connection_optional);
         info.toggled = lilv_port_has_property(plugin, port, nodes.lv2_toggled);

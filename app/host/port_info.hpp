@@ -31,6 +31,7 @@ struct PortInfo {
     PortDirection direction = PortDirection::input;
     PortKind kind = PortKind::other;
     bool midi = false;                    ///< an atom port that supports midi:MidiEvent
+    bool time_position = false;           ///< an atom input that supports time:Position
     bool connection_optional = false;     ///< lv2:connectionOptional
     float minimum = 0.0f;                 ///< lv2:minimum (0 when not given)
     float maximum = 1.0f;                 ///< lv2:maximum (1 when not given)

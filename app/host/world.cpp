@@ -14,6 +14,7 @@
 #include <lv2/presets/presets.h>
 #include <lv2/resize-port/resize-port.h>
 #include <lv2/state/state.h>
+#include <lv2/time/time.h>
 
 namespace duet::host {
 
@@ -30,6 +31,7 @@ Nodes::Nodes(LilvWorld* world)
       atom_atom_port(lilv_new_uri(world, LV2_ATOM__AtomPort)),
       atom_sequence(lilv_new_uri(world, LV2_ATOM__Sequence)),
       midi_event(lilv_new_uri(world, LV2_MIDI__MidiEvent)),
+      time_position(lilv_new_uri(world, LV2_TIME__Position)),
       rsz_minimum_size(lilv_new_uri(world, LV2_RESIZE_PORT__minimumSize)),
       pset_preset(lilv_new_uri(world, LV2_PRESETS__Preset)),
       rdfs_label(lilv_new_uri(world, "http://www.w3.org/2000/01/rdf-schema#label")),
@@ -40,7 +42,7 @@ Nodes::~Nodes() {
     for (LilvNode* node :
          {lv2_audio_port, lv2_control_port, lv2_cv_port, lv2_input_port, lv2_output_port,
           lv2_connection_optional, lv2_toggled, lv2_integer, lv2_enumeration, atom_atom_port,
-          atom_sequence, midi_event, rsz_minimum_size, pset_preset, rdfs_label,
+          atom_sequence, midi_event, time_position, rsz_minimum_size, pset_preset, rdfs_label,
           state_thread_safe_restore, state_load_default_state})
         lilv_node_free(node);
 }

@@ -36,6 +36,7 @@ struct Nodes {
     LilvNode* atom_atom_port;
     LilvNode* atom_sequence;
     LilvNode* midi_event;
+    LilvNode* time_position;
     LilvNode* rsz_minimum_size;
     LilvNode* pset_preset;
     LilvNode* rdfs_label;

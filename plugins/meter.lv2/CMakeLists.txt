@@ -7,6 +7,7 @@ duet_add_lv2_bundle(
         note_ons.cpp
         bar_messages.cpp
         settings.cpp
+        ../common/host_clock.cpp
     TTL
         manifest.ttl.in
         meter.ttl)

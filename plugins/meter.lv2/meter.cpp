@@ -52,7 +52,7 @@ Meter::Meter(double sample_rate, const LV2_URID_Map& map, const LV2_Worker_Sched
       atom_sequence_(map_uri(map, LV2_ATOM__Sequence)),
       midi_event_(map_uri(map, LV2_MIDI__MidiEvent)),
       analyzer_(std::make_unique<metrics::Analyzer>(analyzer_config(GridSettings{}))),
-      requested_settings_(active_settings_), messages_(map) {}
+      requested_settings_(active_settings_), messages_(map), clock_(map) {}
 
 Meter::~Meter() = default;
 
@@ -70,6 +70,7 @@ void Meter::activate() {
     if (!rebuild_pending_)
         requested_settings_ = active_settings_;
     frame_ = 0;
+    clock_.reset();
     reset_was_high_ = control(port_reset, 0.0f) > 0.5f;
     start_take();
 }
@@ -165,6 +166,12 @@ void Meter::run(std::uint32_t frames) noexcept {
             request_rebuild(wanted);
     }
 
+    // Cycles the host's clock moved on without this plugin (a skipped cycle): the notes of both
+    // players are stamped in that clock, so the meter's time moves on with it.
+    const std::int64_t skipped =
+        clock_.skipped(static_cast<const LV2_Atom_Sequence*>(ports_[port_human_in]),
+                       static_cast<std::int64_t>(frame_));
+    frame_ += static_cast<std::uint64_t>(skipped);
     feed_note_ons(frames);
     analyzer_->advance(static_cast<double>(frame_ + frames) / sample_rate_);
 

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "bar_messages.hpp"
+#include "common/host_clock.hpp"
 #include "metrics/analyzer.hpp"
 #include "ports.hpp"
 #include "settings.hpp"
@@ -100,7 +101,8 @@ private:
     std::size_t next_bar_ = 1;    ///< next bar to announce when it completes
     bool announce_reset_ = true;  ///< a new take has begun and notify has not said so yet
     bool reset_was_high_ = false; ///< reset trigger level in the last cycle
-    std::uint64_t frame_ = 0;     ///< frames since activation
+    std::uint64_t frame_ = 0;     ///< frames since activation, the host's clock's skips included
+    HostClock clock_;             ///< the host's clock, from the positions on human_in
 };
 
 } // namespace duet::plugins::meter

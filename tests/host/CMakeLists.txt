@@ -13,7 +13,7 @@ configure_file(duet-host-test.lv2/presets.ttl
 set(host_test_lv2_path "${DUET_LV2_BUILD_DIR}:${host_test_lv2_dir}")
 
 add_executable(duet_test_host world_test.cpp ports_test.cpp urid_map_test.cpp byte_ring_test.cpp
-               plugin_log_test.cpp)
+               plugin_log_test.cpp midi_bridge_test.cpp)
 target_link_libraries(duet_test_host PRIVATE duet_host duet_test_support duet_warnings
                       GTest::gtest_main)
 add_dependencies(duet_test_host duet_lv2_accompanist duet_lv2_meter)

@@ -92,6 +92,10 @@ TEST(MeterPorts, TheNotifyPortIsAnAtomPortWithoutMidi) {
         }
         if (port.symbol == "human_in") {
             EXPECT_TRUE(port.midi);
+            EXPECT_TRUE(port.time_position); // the host's clock comes in here
+        }
+        if (port.symbol == "partner_in" || port.symbol == "notify") {
+            EXPECT_FALSE(port.time_position) << port.symbol;
         }
     }
     EXPECT_TRUE(found);

@@ -14,6 +14,7 @@
 #include <lv2/log/log.h>
 #include <lv2/midi/midi.h>
 #include <lv2/state/state.h>
+#include <lv2/time/time.h>
 #include <lv2/urid/urid.h>
 
 namespace duet::test {
@@ -295,6 +296,26 @@ void Lv2TestHost::queue_atom(const std::string& symbol, std::uint64_t frame, LV2
     queued_.insert(later, std::move(atom));
 }
 
+void Lv2TestHost::queue_position(const std::string& symbol, std::uint64_t frame) {
+    struct Body {
+        LV2_Atom_Object_Body object;
+        LV2_Atom_Property_Body frame_key;
+        std::int64_t frame;
+        LV2_Atom_Property_Body speed_key;
+        float speed;
+        float padding;
+    } body{};
+    body.object.otype = map(LV2_TIME__Position);
+    body.frame_key.key = map(LV2_TIME__frame);
+    body.frame_key.value = {sizeof(std::int64_t), map(LV2_ATOM__Long)};
+    body.frame = static_cast<std::int64_t>(frame);
+    body.speed_key.key = map(LV2_TIME__speed);
+    body.speed_key.value = {sizeof(float), map(LV2_ATOM__Float)};
+    body.speed = 1.0f;
+    const auto* bytes = reinterpret_cast<const std::uint8_t*>(&body);
+    queue_atom(symbol, frame, map(LV2_ATOM__Object), std::span(bytes, sizeof body));
+}
+
 // ---- running --------------------------------------------------------------------------------
 
 void Lv2TestHost::activate() {
@@ -334,7 +355,8 @@ void Lv2TestHost::prepare_buffers(std::uint32_t frames) {
         // An event is its header and its body, in 8-byte words (the append pads it).
         std::vector<std::uint64_t> event((sizeof(LV2_Atom_Event) + due->body.size() + 7) / 8);
         auto* header = reinterpret_cast<LV2_Atom_Event*>(event.data());
-        header->time.frames = static_cast<std::int64_t>(due->frame - clock_);
+        header->time.frames =
+            due->frame < clock_ ? 0 : static_cast<std::int64_t>(due->frame - clock_);
         header->body.type = due->type;
         header->body.size = static_cast<std::uint32_t>(due->body.size());
         std::copy(due->body.begin(), due->body.end(), reinterpret_cast<std::uint8_t*>(header + 1));

@@ -102,8 +102,15 @@ public:
     /// LV2_Atom_Object_Body and properties).
     void queue_atom(const std::string& symbol, std::uint64_t frame, LV2_URID type,
                     std::span<const std::uint8_t> body);
+    /// A time:Position for atom input `symbol` at `frame`, saying the host's clock is at `frame`
+    /// (time:frame) and runs (time:speed 1), as a host writes one after its clock jumped.
+    void queue_position(const std::string& symbol, std::uint64_t frame);
     /// Runs `frames` frames in periods of `period` frames.
     void run(std::uint64_t frames, std::uint32_t period = 256);
+    /// The host's clock moves on by `frames` without running the plugin (cycles an audio driver
+    /// skipped). Atoms queued in them come at the first frame of the next period, late, as JACK
+    /// delivers a skipped cycle's MIDI.
+    void skip(std::uint64_t frames) { clock_ += frames; }
     std::uint64_t clock() const { return clock_; }
 
     /// The atoms output port `symbol` has written since the last call.

@@ -210,6 +210,48 @@ TEST(MeterInLilv, TwoInputsPartnerTwentyMillisecondsLate) {
     EXPECT_EQ(host.allocations(), 0u);
 }
 
+// The host's clock jumps 0.3 s in bar 4 (the audio driver skipped cycles: a stalled machine),
+// between the melody's second and third beats; the notes stay on the host's clock. A host that
+// says so with a time:Position (after one at the start) keeps the meter on that clock: every bar is measured, TG −0.020 s
+// as before. Without it the meter's time lags 0.3 s from then on, more than the 0.25 s window:
+// bars 5 to 8 lose both players' downbeats.
+void play_with_a_skip(Lv2TestHost& host, bool tell) {
+    host.activate();
+    if (tell)
+        host.queue_position(symbols::human_in, 0); // where the clock is at the start, as hosts do
+    play_melody(host, symbols::human_in, first, beat, 4 * bars);
+    play_chords(host, symbols::partner_in, first + 960, bar, bars);
+    const std::uint64_t skip_at = first + 3 * bar + 3 * beat / 2;
+    const std::uint64_t skip = 14400;
+    host.run(skip_at);
+    host.skip(skip);
+    if (tell)
+        host.queue_position(symbols::human_in, host.clock());
+    host.run(take_length - host.clock());
+}
+
+TEST(MeterInLilv, FollowsTheHostsClockAcrossSkippedCycles) {
+    Lv2TestHost host(meter::uris::plugin, with_worker(true));
+    play_with_a_skip(host, true);
+    EXPECT_EQ(host.control(symbols::bars_measured), 8.0f);
+    EXPECT_NEAR(host.control(symbols::mean_abs_tg), 0.020, float_tolerance);
+    const std::vector<MeterMessage> messages = bars_only(take_meter_messages(host));
+    ASSERT_EQ(messages.size(), static_cast<std::size_t>(bars));
+    for (const MeterMessage& m : messages) {
+        SCOPED_TRACE("bar " + std::to_string(m.number));
+        const double line = first_seconds + static_cast<double>(m.number - 1) * bar_seconds;
+        EXPECT_NEAR(m.human_beat.value_or(-1.0), line, tolerance);
+        EXPECT_NEAR(m.time_gap.value_or(-1.0), -0.020, tolerance);
+    }
+    EXPECT_EQ(host.allocations(), 0u);
+}
+
+TEST(MeterInLilv, WithoutTheHostsPositionASkipLosesTheBarsAfterIt) {
+    Lv2TestHost host(meter::uris::plugin, with_worker(true));
+    play_with_a_skip(host, false);
+    EXPECT_EQ(host.control(symbols::bars_measured), 4.0f);
+}
+
 // One keyboard split at middle C: the melody (key 72) is the human, the chord (48, 52, 55) the
 // partner, which now strikes 720 frames = 15 ms before each downbeat (its first chord comes
 // before the human's first note, and still is bar 1's heavy beat).
