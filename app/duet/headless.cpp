@@ -178,11 +178,13 @@ int run_headless(const Arguments& args) {
                        result.recorder_timings.end());
         for (const auto& [name, t] : timings) {
             std::printf("process: %s: %llu periods; work mean %.3f ms, longest %.3f ms, %llu "
-                        "over; %llu blocked; wall mean %.3f ms, longest %.3f ms, %llu over\n",
+                        "over; %llu blocked; wall mean %.3f ms, longest %.3f ms, %llu over; %llu "
+                        "late by itself\n",
                         name.c_str(), static_cast<unsigned long long>(t.calls), t.work.mean * 1e3,
                         t.work.longest * 1e3, static_cast<unsigned long long>(t.work.over_period),
                         static_cast<unsigned long long>(t.blocked), t.wall.mean * 1e3,
-                        t.wall.longest * 1e3, static_cast<unsigned long long>(t.wall.over_period));
+                        t.wall.longest * 1e3, static_cast<unsigned long long>(t.wall.over_period),
+                        static_cast<unsigned long long>(t.late_by_itself));
         }
         std::printf("wrote %s\nwrote %s\n", result.files.midi.string().c_str(),
                     result.files.json.string().c_str());

@@ -130,9 +130,7 @@ int Client::on_process(jack_nframes_t frames, void* self) noexcept {
     const std::uint64_t cpu_began = thread_cpu_ns();
     client->handler_->process(frames);
     const std::uint64_t cpu_took = thread_cpu_ns() - cpu_began;
-    if (voluntary_switches() != switches_before)
-        client->blocked_.store(client->blocked_.load(std::memory_order_relaxed) + 1,
-                               std::memory_order_relaxed);
+    const bool blocked = voluntary_switches() != switches_before;
     const auto took =
         static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(
                                        std::chrono::steady_clock::now() - began)
@@ -140,6 +138,15 @@ int Client::on_process(jack_nframes_t frames, void* self) noexcept {
     const double period_ns = client->period_ns_per_frame_ * static_cast<double>(frames);
     client->wall_.add(took, period_ns);
     client->work_.add(cpu_took, period_ns);
+    // One writer: plain loads and stores of the counters.
+    const auto count = [](std::atomic<std::uint64_t>& counter) {
+        counter.store(counter.load(std::memory_order_relaxed) + 1, std::memory_order_relaxed);
+    };
+    if (blocked)
+        count(client->blocked_);
+    if (static_cast<double>(cpu_took) > period_ns ||
+        (blocked && static_cast<double>(took) > period_ns))
+        count(client->late_by_itself_);
     // Published last, so that a reader's mean never counts a call whose time is not yet added.
     client->calls_.store(client->calls_.load(std::memory_order_relaxed) + 1,
                          std::memory_order_release);
@@ -152,6 +159,7 @@ ProcessTiming Client::process_timing() const noexcept {
     timing.wall = wall_.read(timing.calls);
     timing.work = work_.read(timing.calls);
     timing.blocked = blocked_.load(std::memory_order_relaxed);
+    timing.late_by_itself = late_by_itself_.load(std::memory_order_relaxed);
     return timing;
 }
 

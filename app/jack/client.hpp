@@ -51,14 +51,17 @@ struct CallbackTimes {
 /// - `wall`: by the wall clock from their first line to their last, time the thread was not
 ///   running (preempted, or its virtual CPU stalled) included;
 /// - `work`: by the thread's own CPU clock, the callback's work alone.
-/// A callback whose work overran its period, or that blocked (`blocked`: it waited for a lock,
-/// for I/O, for a page brought in), made its cycle late itself; one that overran only by the wall
-/// clock was kept from running by the machine.
+/// A callback that overran its period by its own work, or that overran it and blocked (waited for
+/// a lock, for I/O, for a page brought in), made its cycle late itself (`late_by_itself`); one
+/// that overran only by the wall clock was kept from running by the machine. (On a virtual
+/// machine a stalled virtual CPU's time is charged to the thread it stalled, so even the work
+/// clock can hold the machine's time.)
 struct ProcessTiming {
     std::uint64_t calls = 0;
     CallbackTimes wall;
     CallbackTimes work;
-    std::uint64_t blocked = 0; ///< callbacks in which the thread gave up the CPU on its own
+    std::uint64_t blocked = 0;        ///< callbacks in which the thread gave up the CPU on its own
+    std::uint64_t late_by_itself = 0; ///< callbacks over their period by work, or blocked and over
 };
 
 /// A JACK client: opened on construction (never starting a server), closed on destruction.
@@ -152,6 +155,7 @@ private:
     };
     std::atomic<std::uint64_t> calls_{0};
     std::atomic<std::uint64_t> blocked_{0};
+    std::atomic<std::uint64_t> late_by_itself_{0};
     CallbackClock wall_;
     CallbackClock work_;
     static int on_process(jack_nframes_t frames, void* self) noexcept;

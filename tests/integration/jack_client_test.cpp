@@ -112,8 +112,11 @@ TEST(JackClient, TimesItsCallbacksWorkApartFromWaiting) {
     EXPECT_GE(timing.work.longest, 2.0 * period);
     EXPECT_GE(timing.wall.over_period, 1u);
     EXPECT_GE(timing.wall.longest, 2.0 * period);
-    // The sleeping one gave up the CPU on its own.
+    // The sleeping one gave up the CPU on its own, but a millisecond is within its period: only
+    // the working one was late by itself.
     EXPECT_GE(timing.blocked, 1u);
+    EXPECT_GE(timing.late_by_itself, 1u);
+    EXPECT_LE(timing.late_by_itself, timing.wall.over_period);
     // The rest did nothing: over 50 and more calls the mean work is about 2/50 of a period; and
     // each callback's CPU time lies within its wall time.
     EXPECT_LT(timing.work.mean, 0.2 * period);

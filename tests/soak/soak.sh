@@ -3,11 +3,12 @@
 # session, its player looping the melody, the arm simulated, the meter on, the take recorded. While
 # it plays, duet's resident memory is sampled; afterwards the server's log, duet's report and the
 # take give the figures, written to OUT_DIR/soak.md:
-#   - late cycles caused by Duet's clients: process callbacks whose own work (their thread's CPU
-#     time) overran the period, or that blocked (gave up the CPU on their own: a lock, I/O, a
-#     page brought in). The cycles jackd reports late, and the clients it lists as unfinished in
-#     them, are reported beside: those include every client the machine did not run in time
-#     (jackd names each client after a late one; the dummy backend's own timer wakes late);
+#   - late cycles caused by Duet's clients: process callbacks that overran their period by their
+#     own work (their thread's CPU time), or that overran it and blocked (gave up the CPU on their
+#     own: a lock, I/O, a page brought in). The cycles jackd reports late, and the clients it
+#     lists as unfinished in them, are reported beside: those include every client the machine
+#     did not run in time (jackd names each client after a late one; the dummy backend's own
+#     timer wakes late);
 #   - resident memory after the first minute and at most after it (flat: within 5 %);
 #   - notes still sounding once the player has stopped and the last chord is over (stuck notes);
 #   - the bars the meter measured against the bars both played: every bar the human played but
@@ -90,15 +91,17 @@ bars_measured=$(field 'meter: bars_measured')
 sounding=$(sed -nE 's/^take: .*, ([0-9]+) still sounding at the end$/\1/p' "$out/duet.log")
 playbacks=$(sed -nE 's/^player: ([0-9]+) playbacks.*/\1/p' "$out/duet.log")
 bars_played=$(sed -nE 's/^player: .* ([0-9]+) bars played.*/\1/p' "$out/duet.log")
-# duet's "process:" lines: NAME: N periods; work mean X ms, longest Y ms, O over; B blocked; wall ...
-process_re='^process: (.*): ([0-9]+) periods; work mean ([0-9.]+) ms, longest ([0-9.]+) ms, ([0-9]+) over; ([0-9]+) blocked; wall mean ([0-9.]+) ms, longest ([0-9.]+) ms, ([0-9]+) over$'
-duet_overruns=$(sed -nE "s/$process_re/\5 \6/p" "$out/duet.log" | awk '{ n += $1 + $2 } END { print n + 0 }')
+# duet's "process:" lines: NAME: N periods; work mean X ms, longest Y ms, O over; B blocked;
+# wall mean X ms, longest Y ms, O over; L late by itself
+process_re='^process: (.*): ([0-9]+) periods; work mean ([0-9.]+) ms, longest ([0-9.]+) ms, ([0-9]+) over; ([0-9]+) blocked; wall mean ([0-9.]+) ms, longest ([0-9.]+) ms, ([0-9]+) over; ([0-9]+) late by itself$'
+process_fields() { PROCESS_RE="$process_re" perl -ne 'print join("\t", @{^CAPTURE}), "\n" if /$ENV{PROCESS_RE}/' "$out/duet.log"; }
+duet_overruns=$(process_fields | awk -F '\t' '{ n += $10 } END { print n + 0 }')
 clients_timed=$(grep -cE "$process_re" "$out/duet.log" || true)
 
 problems=()
 [ "$clients_timed" -gt 0 ] || problems+=("duet reported no process timing")
 [ "$duet_overruns" -eq 0 ] ||
-    problems+=("$duet_overruns of Duet's process callbacks overran their period by their own work or blocked")
+    problems+=("$duet_overruns of Duet's process callbacks overran their period by their own work, or blocked and overran it")
 awk -v g="$growth" 'BEGIN { exit !(g <= 5.0) }' || problems+=("resident memory grew $growth %")
 [ "${sounding:-1}" -eq 0 ] || problems+=("${sounding:-?} notes still sounding at the end")
 bars_together=""
@@ -115,7 +118,7 @@ bars_together=""
     echo
     echo "| figure | value | goal |"
     echo "| --- | ---: | --- |"
-    echo "| Duet's callbacks that overran by their own work, or blocked (late cycles Duet caused) | $duet_overruns | 0 |"
+    echo "| Duet's callbacks late by themselves: over the period by their own work, or blocked and over it (late cycles Duet caused) | $duet_overruns | 0 |"
     echo "| cycles that missed their deadline (jackd's \"Process error\") | $late_cycles | |"
     echo "| clients jackd lists unfinished in them, Duet's | $client_xruns | |"
     echo "| by client | ${blamed:-none} | |"
@@ -133,9 +136,9 @@ bars_together=""
     echo "clock, and their length by the wall clock (waiting for the machine included); \"over\":"
     echo "callbacks longer than their period."
     echo
-    echo "| client | periods | work: mean | longest | over | blocked | wall: mean | longest | over |"
-    echo "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"
-    sed -nE "s/$process_re/| \1 | \2 | \3 ms | \4 ms | \5 | \6 | \7 ms | \8 ms | \9 |/p" "$out/duet.log"
+    echo "| client | periods | work: mean | longest | over | blocked | wall: mean | longest | over | late by itself |"
+    echo "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"
+    process_fields | awk -F '\t' '{ printf "| %s | %s | %s ms | %s ms | %s | %s | %s ms | %s ms | %s | %s |\n", $1, $2, $3, $4, $5, $6, $7, $8, $9, $10 }'
 } >"$out/soak.md"
 cat "$out/soak.md"
 if [ ${#problems[@]} -gt 0 ]; then
