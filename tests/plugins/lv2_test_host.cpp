@@ -4,11 +4,13 @@
 #include "support/paths.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 
+#include <lv2/atom/forge.h>
 #include <lv2/atom/util.h>
 #include <lv2/core/lv2.h>
 #include <lv2/log/log.h>
@@ -297,23 +299,22 @@ void Lv2TestHost::queue_atom(const std::string& symbol, std::uint64_t frame, LV2
 }
 
 void Lv2TestHost::queue_position(const std::string& symbol, std::uint64_t frame) {
-    struct Body {
-        LV2_Atom_Object_Body object;
-        LV2_Atom_Property_Body frame_key;
-        std::int64_t frame;
-        LV2_Atom_Property_Body speed_key;
-        float speed;
-        float padding;
-    } body{};
-    body.object.otype = map(LV2_TIME__Position);
-    body.frame_key.key = map(LV2_TIME__frame);
-    body.frame_key.value = {sizeof(std::int64_t), map(LV2_ATOM__Long)};
-    body.frame = static_cast<std::int64_t>(frame);
-    body.speed_key.key = map(LV2_TIME__speed);
-    body.speed_key.value = {sizeof(float), map(LV2_ATOM__Float)};
-    body.speed = 1.0f;
-    const auto* bytes = reinterpret_cast<const std::uint8_t*>(&body);
-    queue_atom(symbol, frame, map(LV2_ATOM__Object), std::span(bytes, sizeof body));
+    // Written with LV2's forge, as hosts such as jalv write it.
+    std::array<std::uint64_t, 16> buffer{};
+    LV2_Atom_Forge forge;
+    lv2_atom_forge_init(&forge, &map_);
+    lv2_atom_forge_set_buffer(&forge, reinterpret_cast<std::uint8_t*>(buffer.data()),
+                              sizeof buffer);
+    LV2_Atom_Forge_Frame object;
+    lv2_atom_forge_object(&forge, &object, 0, map(LV2_TIME__Position));
+    lv2_atom_forge_key(&forge, map(LV2_TIME__frame));
+    lv2_atom_forge_long(&forge, static_cast<std::int64_t>(frame));
+    lv2_atom_forge_key(&forge, map(LV2_TIME__speed));
+    lv2_atom_forge_float(&forge, 1.0f);
+    lv2_atom_forge_pop(&forge, &object);
+    const auto* atom = reinterpret_cast<const LV2_Atom*>(buffer.data());
+    const auto* body = reinterpret_cast<const std::uint8_t*>(atom + 1);
+    queue_atom(symbol, frame, atom->type, std::span(body, atom->size));
 }
 
 // ---- running --------------------------------------------------------------------------------
