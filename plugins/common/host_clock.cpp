@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <cstring>
 
 #include <lv2/atom/util.h>
 #include <lv2/time/time.h>
@@ -23,14 +25,36 @@ HostClock::HostClock(const LV2_URID_Map& map) noexcept
 
 std::int64_t HostClock::skipped(const LV2_Atom_Sequence* sequence,
                                 std::int64_t processed) noexcept {
-    if (sequence == nullptr || sequence->atom.type != sequence_ ||
-        sequence->atom.size < sizeof(LV2_Atom_Sequence_Body))
+    if (sequence == nullptr)
         return 0;
+    // Hosts may hand over sequences aligned to 4 bytes only: every header and body is copied out
+    // before it is read.
+    LV2_Atom header{};
+    std::memcpy(&header, sequence, sizeof header);
+    if (header.type != sequence_ || header.size < sizeof(LV2_Atom_Sequence_Body))
+        return 0;
+    const auto* at = reinterpret_cast<const std::uint8_t*>(sequence) + sizeof(LV2_Atom_Sequence);
+    const std::uint8_t* end =
+        reinterpret_cast<const std::uint8_t*>(sequence) + sizeof(LV2_Atom) + header.size;
     std::int64_t moved = 0;
-    LV2_ATOM_SEQUENCE_FOREACH(sequence, event) {
-        if (event->body.type != object_ && event->body.type != blank_)
+    while (static_cast<std::size_t>(end - at) >= sizeof(LV2_Atom_Event)) {
+        LV2_Atom_Event event{};
+        std::memcpy(&event, at, sizeof event);
+        const std::uint8_t* body = at + sizeof(LV2_Atom_Event);
+        const auto room = static_cast<std::size_t>(end - body);
+        if (event.body.size > room)
+            break; // a truncated event ends the sequence
+        at = body +
+             std::min<std::size_t>((std::size_t{event.body.size} + 7u) & ~std::size_t{7}, room);
+        if ((event.body.type != object_ && event.body.type != blank_) ||
+            event.body.size > sizeof(object_copy_) - sizeof(LV2_Atom) ||
+            event.body.size < sizeof(LV2_Atom_Object_Body))
             continue;
-        const auto* object = reinterpret_cast<const LV2_Atom_Object*>(&event->body);
+        // The object, aligned, for LV2's own reader.
+        std::memcpy(object_copy_, &event.body, sizeof(LV2_Atom));
+        std::memcpy(reinterpret_cast<std::uint8_t*>(object_copy_) + sizeof(LV2_Atom), body,
+                    event.body.size);
+        const auto* object = reinterpret_cast<const LV2_Atom_Object*>(object_copy_);
         if (object->body.otype != position_)
             continue;
         const LV2_Atom* frame = nullptr;
@@ -51,14 +75,14 @@ std::int64_t HostClock::skipped(const LV2_Atom_Sequence* sequence,
         }
         // The host's frame at the period's first frame.
         const std::int64_t host = reinterpret_cast<const LV2_Atom_Long*>(frame)->body -
-                                  std::max<std::int64_t>(event->time.frames, 0);
-        const std::int64_t at = processed + moved;
-        if (!known_ || host - at < offset_) {
-            offset_ = host - at; // the first position, or a clock that went back
+                                  std::max<std::int64_t>(event.time.frames, 0);
+        const std::int64_t now = processed + moved;
+        if (!known_ || host - now < offset_) {
+            offset_ = host - now; // the first position, or a clock that went back
             known_ = true;
             continue;
         }
-        moved += host - at - offset_;
+        moved += host - now - offset_;
     }
     return moved;
 }

@@ -25,6 +25,7 @@ public:
     /// plugin has run (`processed`, its count at the period's first frame), read from the
     /// positions in `sequence` (which may be null). 0 without a position, at the first one, or
     /// when the clock went back. The plugin adds it to its count.
+    /// The sequence may be aligned to 4 bytes only.
     std::int64_t skipped(const LV2_Atom_Sequence* sequence, std::int64_t processed) noexcept;
 
     /// Forgets the reference (activation: the next position is the first).
@@ -43,6 +44,9 @@ private:
     LV2_URID int_;
     bool known_ = false;
     std::int64_t offset_ = 0; ///< the host's frame minus this plugin's count
+    /// An object event's atom, copied out aligned (a position is 64 bytes; larger objects are
+    /// not positions worth reading).
+    std::uint64_t object_copy_[32] = {};
 };
 
 } // namespace duet::plugins
