@@ -1,5 +1,7 @@
 #include "host_clock.hpp"
 
+#include "midi_input.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -25,43 +27,26 @@ HostClock::HostClock(const LV2_URID_Map& map) noexcept
 
 std::int64_t HostClock::skipped(const LV2_Atom_Sequence* sequence,
                                 std::int64_t processed) noexcept {
-    if (sequence == nullptr)
-        return 0;
-    // Hosts may hand over sequences aligned to 4 bytes only: every header and body is copied out
-    // before it is read.
-    LV2_Atom header{};
-    std::memcpy(&header, sequence, sizeof header);
-    if (header.type != sequence_ || header.size < sizeof(LV2_Atom_Sequence_Body))
-        return 0;
-    const auto* at = reinterpret_cast<const std::uint8_t*>(sequence) + sizeof(LV2_Atom_Sequence);
-    const std::uint8_t* end =
-        reinterpret_cast<const std::uint8_t*>(sequence) + sizeof(LV2_Atom) + header.size;
     std::int64_t moved = 0;
-    while (static_cast<std::size_t>(end - at) >= sizeof(LV2_Atom_Event)) {
-        LV2_Atom_Event event{};
-        std::memcpy(&event, at, sizeof event);
-        const std::uint8_t* body = at + sizeof(LV2_Atom_Event);
-        const auto room = static_cast<std::size_t>(end - body);
-        if (event.body.size > room)
-            break; // a truncated event ends the sequence
-        at = body +
-             std::min<std::size_t>((std::size_t{event.body.size} + 7u) & ~std::size_t{7}, room);
+    // Hosts may hand over sequences aligned to 4 bytes only: the walker copies each header out,
+    // and an object is copied out aligned before it is read.
+    for_each_event(sequence, sequence_, [&](const LV2_Atom_Event& event, const std::uint8_t* body) {
         if ((event.body.type != object_ && event.body.type != blank_) ||
             event.body.size > sizeof(object_copy_) - sizeof(LV2_Atom) ||
             event.body.size < sizeof(LV2_Atom_Object_Body))
-            continue;
+            return;
         // The object, aligned, for LV2's own reader.
         std::memcpy(object_copy_, &event.body, sizeof(LV2_Atom));
         std::memcpy(reinterpret_cast<std::uint8_t*>(object_copy_) + sizeof(LV2_Atom), body,
                     event.body.size);
         const auto* object = reinterpret_cast<const LV2_Atom_Object*>(object_copy_);
         if (object->body.otype != position_)
-            continue;
+            return;
         const LV2_Atom* frame = nullptr;
         const LV2_Atom* speed = nullptr;
         lv2_atom_object_get(object, frame_, &frame, speed_, &speed, 0);
         if (frame == nullptr || frame->type != long_ || frame->size < sizeof(std::int64_t))
-            continue;
+            return;
         if (speed != nullptr) {
             double value = 1.0;
             if (speed->type == float_ && speed->size >= sizeof(float))
@@ -71,7 +56,7 @@ std::int64_t HostClock::skipped(const LV2_Atom_Sequence* sequence,
             else if (speed->type == int_ && speed->size >= sizeof(std::int32_t))
                 value = reinterpret_cast<const LV2_Atom_Int*>(speed)->body;
             if (value == 0.0 || !std::isfinite(value))
-                continue; // a stopped transport says nothing of time passing
+                return; // a stopped transport says nothing of time passing
         }
         // The host's frame at the period's first frame.
         const std::int64_t host = reinterpret_cast<const LV2_Atom_Long*>(frame)->body -
@@ -80,10 +65,10 @@ std::int64_t HostClock::skipped(const LV2_Atom_Sequence* sequence,
         if (!known_ || host - now < offset_) {
             offset_ = host - now; // the first position, or a clock that went back
             known_ = true;
-            continue;
+            return;
         }
         moved += host - now - offset_;
-    }
+    });
     return moved;
 }
 
