@@ -32,8 +32,8 @@ std::string_view name(PartnerSource source) noexcept {
 
 ArmLinkState ArmLink::derive() const {
     ArmLinkState s;
-    host::PluginInstance* accompanist = rehearsal_.accompanist();
-    host::PluginInstance* arm = rehearsal_.robot();
+    host::JackInstance* accompanist = rehearsal_.accompanist();
+    host::JackInstance* arm = rehearsal_.robot();
     if (accompanist && arm && !arm->bypassed() &&
         rehearsal_.graph().connected(accompanist->jack_port_name(acc::symbols::cue_out),
                                      arm->jack_port_name(rob::symbols::cue_in))) {
@@ -80,7 +80,7 @@ void ArmLink::feed(const std::string& destination, const std::string& wanted,
 }
 
 void ArmLink::apply(const ArmLinkState& wanted) {
-    if (host::PluginInstance* accompanist = rehearsal_.accompanist()) {
+    if (host::JackInstance* accompanist = rehearsal_.accompanist()) {
         const auto lead = static_cast<float>(wanted.lead);
         if (accompanist->control(acc::symbols::lead) != lead)
             accompanist->set_control(acc::symbols::lead, lead);
@@ -89,15 +89,15 @@ void ArmLink::apply(const ArmLinkState& wanted) {
             accompanist->set_control(acc::symbols::anticipate, anticipate);
     }
     std::vector<std::string> managed;
-    if (host::PluginInstance* accompanist = rehearsal_.accompanist())
+    if (host::JackInstance* accompanist = rehearsal_.accompanist())
         managed.push_back(accompanist->jack_port_name(acc::symbols::chords_out));
-    if (host::PluginInstance* arm = rehearsal_.robot())
+    if (host::JackInstance* arm = rehearsal_.robot())
         managed.push_back(arm->jack_port_name(rob::symbols::keys_out));
     if (!rehearsal_.piano_port().empty())
         managed.push_back(rehearsal_.piano_port());
     if (SynthClient* synth = rehearsal_.synth())
         feed(synth->midi_in(), wanted.synth_port, managed);
-    if (host::PluginInstance* meter = rehearsal_.meter())
+    if (host::JackInstance* meter = rehearsal_.meter())
         feed(meter->jack_port_name(met::symbols::partner_in), wanted.partner_port, managed);
 }
 

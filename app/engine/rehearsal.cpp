@@ -115,7 +115,7 @@ Rehearsal::Rehearsal(const Session& session, RehearsalOptions options)
     connect_all();
     // The arm reports the lead it needs from its first period on: the accompanist is told it
     // before the first note. Bounded: an arm that does not run says why in its status.
-    if (host::PluginInstance* arm = robot(); arm && !arm->bypassed()) {
+    if (host::JackInstance* arm = robot(); arm && !arm->bypassed()) {
         const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(3);
         while (!(arm->control(rob::symbols::lead) > 0.0f) &&
                std::chrono::steady_clock::now() < until)
@@ -143,8 +143,7 @@ void Rehearsal::open_plugins() {
         host::InstanceOptions instance_options;
         instance_options.server = server_name();
         instance_options.client_name = entry.name;
-        auto instance =
-            std::make_unique<host::PluginInstance>(*world_, entry.uri, instance_options);
+        auto instance = std::make_unique<host::JackInstance>(*world_, entry.uri, instance_options);
         if (!entry.state.empty())
             instance->restore_state(entry.state);
         for (const auto& [symbol, value] : entry.controls) {
@@ -160,7 +159,7 @@ void Rehearsal::open_plugins() {
             (entry.bypassed ? ", bypassed" : ""));
         plugins_.push_back(std::move(instance));
     }
-    if (host::PluginInstance* arm = robot()) {
+    if (host::JackInstance* arm = robot()) {
         arm->set_control(rob::symbols::mode, robot_mode_value(session_.robot.mode));
         say("robot: " + session_.robot.mode + " mode");
     }
@@ -190,9 +189,9 @@ void Rehearsal::try_connect(const std::string& source, const std::string& destin
 }
 
 void Rehearsal::connect_all() {
-    host::PluginInstance* acc_instance = accompanist();
-    host::PluginInstance* arm = robot();
-    host::PluginInstance* met_instance = meter();
+    host::JackInstance* acc_instance = accompanist();
+    host::JackInstance* arm = robot();
+    host::JackInstance* met_instance = meter();
     if (options_.default_connections) {
         if (player_ && acc_instance)
             try_connect(player_->port_name(),
@@ -229,20 +228,20 @@ void Rehearsal::connect_all() {
         try_connect(c.source, c.destination);
 }
 
-host::PluginInstance* Rehearsal::find_plugin(const std::string& uri) const {
+host::JackInstance* Rehearsal::find_plugin(const std::string& uri) const {
     for (const auto& p : plugins_)
         if (p->uri() == uri)
             return p.get();
     return nullptr;
 }
 
-host::PluginInstance* Rehearsal::accompanist() const {
+host::JackInstance* Rehearsal::accompanist() const {
     return find_plugin(acc::uris::plugin);
 }
-host::PluginInstance* Rehearsal::robot() const {
+host::JackInstance* Rehearsal::robot() const {
     return find_plugin(rob::uris::plugin);
 }
-host::PluginInstance* Rehearsal::meter() const {
+host::JackInstance* Rehearsal::meter() const {
     return find_plugin(met::uris::plugin);
 }
 
@@ -285,7 +284,7 @@ jack_nframes_t Rehearsal::start_player(double delay) {
     return start;
 }
 
-std::map<std::string, float> Rehearsal::outputs(const host::PluginInstance& instance) {
+std::map<std::string, float> Rehearsal::outputs(const host::JackInstance& instance) {
     std::map<std::string, float> values;
     for (const host::PortInfo& port : instance.ports())
         if (port.kind == host::PortKind::control && port.is_output())
@@ -365,14 +364,14 @@ Session Rehearsal::capture() const {
         entry.uri = instance->uri();
         entry.name = instance->client_name();
         for (const host::PortInfo& port : instance->ports())
-            if (port.kind == host::PortKind::control && port.is_input())
+            if (port.kind == host::PortKind::control && port.is_input() && !port.free_wheeling)
                 entry.controls[port.symbol] = instance->control(port.index);
         entry.state = instance->save_state();
         entry.bypassed = instance->bypassed();
         now.plugins.push_back(std::move(entry));
     }
     now.connections = connections();
-    if (const host::PluginInstance* arm = robot())
+    if (const host::JackInstance* arm = robot())
         now.robot.mode = robot_mode_name(arm->control(rob::symbols::mode));
     if (synth_)
         now.synth.client_name = synth_->client_name();

@@ -4,7 +4,7 @@
 #include "engine/server.hpp"
 #include "engine/session.hpp"
 #include "engine/synth_client.hpp"
-#include "host/plugin_instance.hpp"
+#include "host/jack_instance.hpp"
 #include "host/world.hpp"
 #include "jack/client.hpp"
 #include "jack/midi_player.hpp"
@@ -69,12 +69,12 @@ public:
     host::World& world() { return *world_; }
 
     /// The plugin instances in session order.
-    const std::vector<std::unique_ptr<host::PluginInstance>>& plugins() const { return plugins_; }
+    const std::vector<std::unique_ptr<host::JackInstance>>& plugins() const { return plugins_; }
     /// The first instance of plugin `uri`, or nullptr.
-    host::PluginInstance* find_plugin(const std::string& uri) const;
-    host::PluginInstance* accompanist() const;
-    host::PluginInstance* robot() const;
-    host::PluginInstance* meter() const;
+    host::JackInstance* find_plugin(const std::string& uri) const;
+    host::JackInstance* accompanist() const;
+    host::JackInstance* robot() const;
+    host::JackInstance* meter() const;
     /// The built-in synth and player, or nullptr when the session disables them.
     SynthClient* synth() const { return synth_.get(); }
     jack::MidiPlayer* player() const { return player_.get(); }
@@ -115,7 +115,7 @@ public:
 
     /// The output control values of `instance` by symbol (the meter's readings, the
     /// accompanist's bar and chord).
-    static std::map<std::string, float> outputs(const host::PluginInstance& instance);
+    static std::map<std::string, float> outputs(const host::JackInstance& instance);
 
     /// The session as it is now: the plugins' input controls and state strings, the connections
     /// the server's graph has to or from the session's clients (sorted), and the settings the
@@ -174,7 +174,7 @@ private:
     std::unique_ptr<Server> server_;
     std::unique_ptr<host::World> world_;
     std::unique_ptr<jack::Client> observer_;
-    std::vector<std::unique_ptr<host::PluginInstance>> plugins_;
+    std::vector<std::unique_ptr<host::JackInstance>> plugins_;
     std::unique_ptr<SynthClient> synth_;
     std::unique_ptr<jack::MidiPlayer> player_;
     std::vector<midi::Note> performance_;

@@ -28,10 +28,10 @@ struct PluginEntry {
     std::string name; ///< the instance's JACK client name ("Duet Accompanist")
     /// Input control values by port symbol, applied after the state.
     std::map<std::string, float> controls;
-    /// The instance's state in Turtle (PluginInstance::save_state), empty for none. The robot
+    /// The instance's state in Turtle (JackInstance::save_state), empty for none. The robot
     /// plugin keeps its controller's address here.
     std::string state;
-    /// Bypassed: the host does not run it (PluginInstance::set_bypassed).
+    /// Bypassed: the host does not run it (JackInstance::set_bypassed).
     bool bypassed = false;
 
     friend bool operator==(const PluginEntry&, const PluginEntry&) = default;

@@ -21,7 +21,7 @@ namespace {
 
 using json = nlohmann::ordered_json;
 
-host::PluginInstance& accompanist_of(Rehearsal& rehearsal) {
+host::JackInstance& accompanist_of(Rehearsal& rehearsal) {
     if (!rehearsal.accompanist())
         throw std::logic_error("a take needs the session's accompanist");
     return *rehearsal.accompanist();
@@ -75,7 +75,7 @@ TakeRecorder::TakeRecorder(Rehearsal& rehearsal)
     : rehearsal_(rehearsal),
       melody_(1 << 16, "Duet Take Melody" + rehearsal.helper_suffix(), rehearsal.server_name()),
       chords_(1 << 16, "Duet Take Chords" + rehearsal.helper_suffix(), rehearsal.server_name()) {
-    host::PluginInstance& accompanist = accompanist_of(rehearsal);
+    host::JackInstance& accompanist = accompanist_of(rehearsal);
     melody_in_ = accompanist.jack_port_name(plugins::accompanist::symbols::melody_in);
     rehearsal.ignore_client(melody_.client().name());
     rehearsal.ignore_client(chords_.client().name());
@@ -166,7 +166,7 @@ RecordedTake TakeRecorder::take(jack_nframes_t start) {
     take.sample_rate = melody_.client().sample_rate();
     notes(start, take.melody, take.chords);
     take.still_sounding = sounding_at_end(melody_events_) + sounding_at_end(chord_events_);
-    if (const host::PluginInstance* meter = rehearsal_.meter())
+    if (const host::JackInstance* meter = rehearsal_.meter())
         take.meter = Rehearsal::outputs(*meter);
     take.accompanist = Rehearsal::outputs(accompanist_of(rehearsal_));
     take.partner_source = chords_source_;
@@ -177,7 +177,7 @@ RecordedTake TakeRecorder::take(jack_nframes_t start) {
         take.melody_source = rehearsal_.melody_path().string();
     } else {
         // A live take: the grid is the accompanist's tempo prior and meter.
-        const host::PluginInstance& acc = accompanist_of(rehearsal_);
+        const host::JackInstance& acc = accompanist_of(rehearsal_);
         take.bpm = acc.control(plugins::accompanist::symbols::tempo);
         take.beats_per_bar = static_cast<int>(
             std::lround(acc.control(plugins::accompanist::symbols::beats_per_bar)));

@@ -51,7 +51,7 @@ bool Transport::playing() const {
 }
 
 void Transport::reset_phrase() {
-    host::PluginInstance* accompanist = rehearsal_.accompanist();
+    host::JackInstance* accompanist = rehearsal_.accompanist();
     if (accompanist == nullptr)
         return;
     accompanist->set_control(acc::symbols::reset, 1.0f);
@@ -94,7 +94,7 @@ TakeFiles Transport::export_take(const std::filesystem::path& dir) {
 
 void Transport::poll() {
     if (reset_pending_) {
-        host::PluginInstance* accompanist = rehearsal_.accompanist();
+        host::JackInstance* accompanist = rehearsal_.accompanist();
         // The rise has reached the plugin once its control queue is empty: drop it again.
         if (accompanist != nullptr && accompanist->pending_control_changes() == 0) {
             accompanist->set_control(acc::symbols::reset, 0.0f);

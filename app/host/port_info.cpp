@@ -56,6 +56,12 @@ std::vector<PortInfo> describe_ports(const World& world, const LilvPlugin* plugi
                              lilv_port_supports_event(plugin, port, nodes.time_position);
         info.connection_optional =
             lilv_port_has_property(plugin, port, nodes.lv2_connection_optional);
+        if (info.kind == PortKind::control && info.is_input())
+            if (LilvNodes* designations =
+                    lilv_port_get_value(plugin, port, nodes.lv2_designation)) {
+                info.free_wheeling = lilv_nodes_contains(designations, nodes.lv2_free_wheeling);
+                lilv_nodes_free(designations);
+            }
         info.toggled = lilv_port_has_property(plugin, port, nodes.lv2_toggled);
         info.integer = lilv_port_has_property(plugin, port, nodes.lv2_integer);
         info.enumeration = lilv_port_has_property(plugin, port, nodes.lv2_enumeration);

@@ -30,9 +30,12 @@ struct PortInfo {
     std::string name;
     PortDirection direction = PortDirection::input;
     PortKind kind = PortKind::other;
-    bool midi = false;                    ///< an atom port that supports midi:MidiEvent
-    bool time_position = false;           ///< an atom input that supports time:Position
-    bool connection_optional = false;     ///< lv2:connectionOptional
+    bool midi = false;                ///< an atom port that supports midi:MidiEvent
+    bool time_position = false;       ///< an atom input that supports time:Position
+    bool connection_optional = false; ///< lv2:connectionOptional
+    /// A control input designated lv2:freeWheeling: the host sets it, 1 while it runs the plugin
+    /// faster than real time (an offline render), and it is no setting of the user's.
+    bool free_wheeling = false;
     float minimum = 0.0f;                 ///< lv2:minimum (0 when not given)
     float maximum = 1.0f;                 ///< lv2:maximum (1 when not given)
     float default_value = 0.0f;           ///< lv2:default, else the minimum, clamped into the range

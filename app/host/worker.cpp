@@ -22,7 +22,8 @@ Worker::~Worker() {
 }
 
 void Worker::start(const LV2_Worker_Interface* interface, LV2_Handle handle,
-                   std::function<void()> idle) {
+                   std::function<void()> idle, Mode mode) {
+    mode_ = mode;
     interface_ = interface != nullptr && interface->work != nullptr ? interface : nullptr;
     handle_ = handle;
     idle_ = std::move(idle);
@@ -61,6 +62,10 @@ LV2_Worker_Status Worker::schedule(LV2_Worker_Schedule_Handle handle, std::uint3
         worker.refused_.fetch_add(1, std::memory_order_relaxed);
         return LV2_WORKER_ERR_NO_SPACE;
     }
+    if (worker.mode_ == Mode::synchronous) {
+        worker.work_pending();
+        return LV2_WORKER_SUCCESS;
+    }
     sem_post(&worker.wake_);
     return LV2_WORKER_SUCCESS;
 }
@@ -81,7 +86,8 @@ void Worker::loop() {
             ++deadline.tv_sec;
         }
         sem_timedwait(&wake_, &deadline);
-        work_pending();
+        if (mode_ == Mode::threaded) // else schedule_work works each request itself
+            work_pending();
         if (idle_) {
             try {
                 idle_();

@@ -27,6 +27,10 @@ namespace duet::host {
 ///
 /// The thread also wakes every 20 ms to run the idle task (the log flush), so it runs even for a
 /// plugin without a worker interface.
+///
+/// Run faster than real time (an offline render), the worker is synchronous, as LV2 hosts make it
+/// when they free-wheel: schedule_work calls work() at once on the caller's thread, and the
+/// responses still wait for deliver() after run(), so a render comes out the same every time.
 class Worker {
 public:
     /// A worker with rings of `ring_bytes` each. Call start() once the instance exists.
@@ -38,10 +42,15 @@ public:
     /// The work:schedule feature, for instantiate.
     LV2_Worker_Schedule* feature() { return &schedule_; }
 
+    /// Who calls the plugin's work().
+    enum class Mode {
+        threaded,    ///< the worker thread, off the audio thread (live)
+        synchronous, ///< schedule_work itself, on the thread that runs the plugin (offline)
+    };
     /// Starts the thread: `interface` (null when the plugin has none) on `handle`, and `idle`
     /// run on every wake-up.
-    void start(const LV2_Worker_Interface* interface, LV2_Handle handle,
-               std::function<void()> idle);
+    void start(const LV2_Worker_Interface* interface, LV2_Handle handle, std::function<void()> idle,
+               Mode mode = Mode::threaded);
     /// Stops and joins the thread (the destructor does it too), then works the requests still
     /// waiting on the caller's thread. Their responses wait for deliver().
     void stop() noexcept;
@@ -75,6 +84,7 @@ private:
     const LV2_Worker_Interface* interface_ = nullptr;
     LV2_Handle handle_ = nullptr;
     std::function<void()> idle_;
+    Mode mode_ = Mode::threaded;
     LV2_Worker_Schedule schedule_{};
     sem_t wake_{};
     std::atomic<bool> quit_{false};

@@ -28,6 +28,8 @@ Nodes::Nodes(LilvWorld* world)
       lv2_toggled(lilv_new_uri(world, LV2_CORE__toggled)),
       lv2_integer(lilv_new_uri(world, LV2_CORE__integer)),
       lv2_enumeration(lilv_new_uri(world, LV2_CORE__enumeration)),
+      lv2_designation(lilv_new_uri(world, LV2_CORE__designation)),
+      lv2_free_wheeling(lilv_new_uri(world, LV2_CORE__freeWheeling)),
       atom_atom_port(lilv_new_uri(world, LV2_ATOM__AtomPort)),
       atom_sequence(lilv_new_uri(world, LV2_ATOM__Sequence)),
       midi_event(lilv_new_uri(world, LV2_MIDI__MidiEvent)),
@@ -39,11 +41,26 @@ Nodes::Nodes(LilvWorld* world)
       state_load_default_state(lilv_new_uri(world, LV2_STATE__loadDefaultState)) {}
 
 Nodes::~Nodes() {
-    for (LilvNode* node :
-         {lv2_audio_port, lv2_control_port, lv2_cv_port, lv2_input_port, lv2_output_port,
-          lv2_connection_optional, lv2_toggled, lv2_integer, lv2_enumeration, atom_atom_port,
-          atom_sequence, midi_event, time_position, rsz_minimum_size, pset_preset, rdfs_label,
-          state_thread_safe_restore, state_load_default_state})
+    for (LilvNode* node : {lv2_audio_port,
+                           lv2_control_port,
+                           lv2_cv_port,
+                           lv2_input_port,
+                           lv2_output_port,
+                           lv2_connection_optional,
+                           lv2_toggled,
+                           lv2_integer,
+                           lv2_enumeration,
+                           lv2_designation,
+                           lv2_free_wheeling,
+                           atom_atom_port,
+                           atom_sequence,
+                           midi_event,
+                           time_position,
+                           rsz_minimum_size,
+                           pset_preset,
+                           rdfs_label,
+                           state_thread_safe_restore,
+                           state_load_default_state})
         lilv_node_free(node);
 }
 

@@ -33,6 +33,8 @@ struct Nodes {
     LilvNode* lv2_toggled;
     LilvNode* lv2_integer;
     LilvNode* lv2_enumeration;
+    LilvNode* lv2_designation;
+    LilvNode* lv2_free_wheeling;
     LilvNode* atom_atom_port;
     LilvNode* atom_sequence;
     LilvNode* midi_event;
@@ -48,7 +50,7 @@ struct Nodes {
 /// when set, or the path given), and the URID map shared by all instances made from it.
 ///
 /// Not thread-safe: lilv's world is used from one non-real-time thread (the GUI's), which also
-/// makes and manages the instances. It must outlive every PluginInstance made from it.
+/// makes and manages the instances. It must outlive every Instance made from it.
 class World {
 public:
     /// Loads all bundles from `lv2_path` (a colon-separated list of folders) or, when it is

@@ -73,8 +73,8 @@ std::vector<ui::ControlPort> describe_controls(const host::World& world, const L
     const OwnedNode trigger(lilv_new_uri(world.lilv(), kTrigger));
     std::vector<ui::ControlPort> ports;
     for (const host::PortInfo& info : host::describe_ports(world, plugin)) {
-        if (info.kind != host::PortKind::control)
-            continue;
+        if (info.kind != host::PortKind::control || info.free_wheeling)
+            continue; // the host sets free-wheeling, not the musician
         ui::ControlPort port;
         port.index = info.index;
         port.symbol = info.symbol;

@@ -7,7 +7,7 @@
 
 namespace duet::window {
 
-InstanceSurface::InstanceSurface(host::World& world, host::PluginInstance& instance)
+InstanceSurface::InstanceSurface(host::World& world, host::JackInstance& instance)
     : instance_(instance), ports_(describe_controls(world, world.plugin(instance.uri()))),
       presets_(instance.presets()) {}
 

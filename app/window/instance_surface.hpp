@@ -1,6 +1,6 @@
 #pragma once
 
-#include "host/plugin_instance.hpp"
+#include "host/jack_instance.hpp"
 #include "host/world.hpp"
 #include "widgets/control_surface.hpp"
 
@@ -19,7 +19,7 @@ namespace duet::window {
 /// returns false and leaves its message in last_error().
 class InstanceSurface final : public ui::ControlSurface {
 public:
-    InstanceSurface(host::World& world, host::PluginInstance& instance);
+    InstanceSurface(host::World& world, host::JackInstance& instance);
 
     std::string name() const override { return instance_.name(); }
     const std::vector<ui::ControlPort>& ports() const override { return ports_; }
@@ -32,12 +32,12 @@ public:
     bool bypassed() const override { return instance_.bypassed(); }
     void set_bypassed(bool bypassed) override { instance_.set_bypassed(bypassed); }
 
-    host::PluginInstance& instance() const { return instance_; }
+    host::JackInstance& instance() const { return instance_; }
     /// Why the last refused call failed; empty when none has.
     const std::string& last_error() const { return last_error_; }
 
 private:
-    host::PluginInstance& instance_;
+    host::JackInstance& instance_;
     std::vector<ui::ControlPort> ports_;
     std::vector<host::PresetInfo> presets_;
     std::string last_error_;

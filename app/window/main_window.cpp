@@ -370,7 +370,7 @@ void MainWindow::bind() {
         rack_layout_->insertWidget(rack_layout_->count() - 1, strip);
         strips_.push_back(strip);
     }
-    const auto surface_of = [&](host::PluginInstance* instance) -> ui::ControlSurface* {
+    const auto surface_of = [&](host::JackInstance* instance) -> ui::ControlSurface* {
         for (const auto& s : surfaces_)
             if (&s->instance() == instance)
                 return s.get();
@@ -551,7 +551,7 @@ QDialog* MainWindow::open_player_dialog() {
 
 std::optional<robot::KeyboardCalibration> MainWindow::keyboard_calibration() {
     engine::Rehearsal* r = rehearsal();
-    host::PluginInstance* arm = r != nullptr ? r->robot() : nullptr;
+    host::JackInstance* arm = r != nullptr ? r->robot() : nullptr;
     if (arm == nullptr)
         return std::nullopt;
     const std::optional<std::string> text = arm->state_string(plugins::robot::uris::keyboard);
@@ -567,7 +567,7 @@ std::optional<robot::KeyboardCalibration> MainWindow::keyboard_calibration() {
 
 QString MainWindow::apply_calibration(const robot::KeyboardCalibration& calibration) {
     engine::Rehearsal* r = rehearsal();
-    host::PluginInstance* arm = r != nullptr ? r->robot() : nullptr;
+    host::JackInstance* arm = r != nullptr ? r->robot() : nullptr;
     if (arm == nullptr)
         return tr("this session has no robot");
     if (const auto problem = calibration.problem())
@@ -590,7 +590,7 @@ ui::CalibrationEditor* MainWindow::open_calibration_editor() {
     editor->setAttribute(Qt::WA_DeleteOnClose);
     editor->set_pose_source([this]() -> std::optional<robot::Joints> {
         engine::Rehearsal* r = rehearsal();
-        host::PluginInstance* arm = r != nullptr ? r->robot() : nullptr;
+        host::JackInstance* arm = r != nullptr ? r->robot() : nullptr;
         if (arm == nullptr)
             return std::nullopt;
         robot::Joints q;

@@ -12,6 +12,7 @@
 #include <memory>
 #include <optional>
 #include <stdexcept>
+#include <thread>
 
 namespace duet::arm {
 namespace {
@@ -135,7 +136,48 @@ void ArmDriver::on_change(std::function<void(LinkState, std::string_view)> callb
 }
 
 double ArmDriver::now() const noexcept {
-    return std::chrono::duration<double>(Clock::now() - epoch_).count();
+    if (free_wheeling_.load())
+        return stepped_now_.load();
+    return std::chrono::duration<double>(Clock::now() - epoch_).count() + steady_offset_.load();
+}
+
+namespace {
+
+Clock::time_point deadline_in(double seconds) {
+    return Clock::now() +
+           std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
+}
+
+} // namespace
+
+bool ArmDriver::await_free_wheel(double timeout) noexcept {
+    const auto deadline = deadline_in(timeout);
+    // A host that free-wheels may block: it waits for the control thread, at most `timeout`.
+    while (!free_wheeling_.load()) {
+        if (!free_wheel_requested_.load() || quit_.load() || Clock::now() > deadline)
+            return false;
+        std::this_thread::sleep_for(std::chrono::microseconds(200));
+    }
+    return true;
+}
+
+bool ArmDriver::advance_to(double t, double timeout) noexcept {
+    const auto deadline = deadline_in(timeout);
+    if (!free_wheeling_.load())
+        return false;
+    step_target_.store(t);
+    const std::uint64_t asked = steps_asked_.fetch_add(1) + 1;
+    while (steps_done_.load() < asked) {
+        if (!free_wheeling_.load() || Clock::now() > deadline)
+            return false;
+        std::this_thread::yield();
+    }
+    return true;
+}
+
+ArmMode ArmDriver::effective_mode() const noexcept {
+    return free_wheel_requested_.load() ? ArmMode::Simulation
+                                        : static_cast<ArmMode>(requested_mode_.load());
 }
 
 bool ArmDriver::post_cue(const robot::Cue& cue) noexcept {
@@ -211,7 +253,8 @@ bool ArmDriver::take_address_requests() {
 }
 
 bool ArmDriver::mode_changed(ArmMode mode, double rate) noexcept {
-    if (quit_.load() || requested_mode_.load() != static_cast<int>(mode) || servo_changed())
+    if (quit_.load() || effective_mode() != mode || servo_changed() ||
+        free_wheel_requested_.load() != free_wheeling_.load())
         return true;
     return mode != ArmMode::Robot && requested_rate_.load() != rate;
 }
@@ -256,7 +299,8 @@ void ArmDriver::wait(std::chrono::microseconds time) const noexcept {
 
 void ArmDriver::control_loop() {
     while (!quit_.load()) {
-        const auto mode = static_cast<ArmMode>(requested_mode_.load());
+        const bool stepped = free_wheel_requested_.load();
+        const ArmMode mode = effective_mode();
         const double rate = requested_rate_.load();
         mode_.store(static_cast<int>(mode));
         fault_.store(0);
@@ -269,7 +313,7 @@ void ArmDriver::control_loop() {
                           std::string("servo settings refused, keeping the last: ") + e.what());
             }
             if (mode == ArmMode::Simulation)
-                run_simulation(rate);
+                run_simulation(rate, stepped);
             else
                 run_networked(mode, rate);
         } catch (const std::exception& e) {
@@ -284,7 +328,7 @@ void ArmDriver::control_loop() {
     set_state(LinkState::Starting, "stopped");
 }
 
-void ArmDriver::run_simulation(double rate) {
+void ArmDriver::run_simulation(double rate, bool stepped) {
     const double period = 1.0 / rate;
     const robot::ControllerSettings control = control_settings(period);
     robot::Kinematics kinematics(model_);
@@ -299,17 +343,10 @@ void ArmDriver::run_simulation(double rate) {
     publish_joints(arm.joints());
 
     LinkState state = LinkState::Running;
-    set_state(state, "simulating the arm at " + std::to_string(static_cast<int>(rate)) + " Hz");
-    const auto step =
-        std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(period));
-    auto next = Clock::now();
-    while (!mode_changed(ArmMode::Simulation, rate)) {
-        take_address_requests();
-        next += step;
-        std::this_thread::sleep_until(next);
-        if (next + std::chrono::seconds(1) < Clock::now())
-            next = Clock::now(); // a long stop (a debugger): no catching up
-        const double t = std::chrono::duration<double>(next - epoch_).count();
+    set_state(state, "simulating the arm at " + std::to_string(static_cast<int>(rate)) + " Hz" +
+                         (stepped ? ", free-wheeling" : ""));
+    // One control cycle at time t.
+    const auto cycle = [&](double t) {
         const bool estop = estop_.load();
         const bool reset = reset_.exchange(false);
         if (estop && state != LinkState::EmergencyStop) {
@@ -340,6 +377,44 @@ void ArmDriver::run_simulation(double rate) {
         }
         if (state == LinkState::Running)
             cycles_.fetch_add(1, std::memory_order_relaxed);
+    };
+
+    if (stepped) {
+        // The host's clock: cycles at t0 + k period, run when the host has stepped past them.
+        const double t0 = now();
+        stepped_now_.store(t0);
+        steps_done_.store(steps_asked_.load());
+        free_wheeling_.store(true);
+        std::int64_t cycles = 0;
+        while (!mode_changed(ArmMode::Simulation, rate)) {
+            take_address_requests();
+            if (steps_done_.load() == steps_asked_.load()) {
+                std::this_thread::sleep_for(std::chrono::microseconds(50));
+                continue;
+            }
+            const std::uint64_t asked = steps_asked_.load();
+            const double until = step_target_.load();
+            while (t0 + static_cast<double>(cycles + 1) * period <= until + 1e-9)
+                cycle(t0 + static_cast<double>(++cycles) * period);
+            stepped_now_.store(until);
+            steps_done_.store(asked);
+        }
+        // Back on the steady clock, from where the stepped one had got to.
+        steady_offset_.store(stepped_now_.load() -
+                             std::chrono::duration<double>(Clock::now() - epoch_).count());
+        free_wheeling_.store(false);
+        return;
+    }
+    const auto step =
+        std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(period));
+    auto next = Clock::now();
+    while (!mode_changed(ArmMode::Simulation, rate)) {
+        take_address_requests();
+        next += step;
+        std::this_thread::sleep_until(next);
+        if (next + std::chrono::seconds(1) < Clock::now())
+            next = Clock::now(); // a long stop (a debugger): no catching up
+        cycle(std::chrono::duration<double>(next - epoch_).count() + steady_offset_.load());
     }
 }
 

@@ -116,6 +116,22 @@ public:
             event = *next;
         return next.has_value();
     }
+    /// Free-wheeling: a host running faster than real time (an offline render, JACK's
+    /// freewheel) asks for it. The arm is then always the simulation, whatever the mode asked
+    /// (no real arm follows a clock that is not real time), on a clock the host steps
+    /// (advance_to) rather than the steady clock, so that it runs as fast as it computes and
+    /// comes out the same every time. The simulation restarts at each switch, at now().
+    void request_free_wheel(bool on) noexcept { free_wheel_requested_.store(on); }
+    /// Whether the simulation runs on the stepped clock now.
+    bool free_wheeling() const noexcept { return free_wheeling_.load(); }
+    /// Waits (at most `timeout` s) for the switch to free-wheeling asked for; now() is then the
+    /// stepped clock's start. False when it did not come (none asked, the driver stopped).
+    bool await_free_wheel(double timeout = 2.0) noexcept;
+    /// Free-wheeling: runs the simulation's control cycles up to time `t` (now()'s clock) and
+    /// returns once they have run, now() being `t`. False when they did not run within
+    /// `timeout` s (not free-wheeling, the driver stopped). It blocks: for a free-wheeling host
+    /// only.
+    bool advance_to(double t, double timeout = 2.0) noexcept;
     void set_emergency_stop(bool engaged) noexcept { estop_.store(engaged); }
     /// Clears a fault or a protective stop, or retries a connection now.
     void request_reset() noexcept { reset_.store(true); }
@@ -140,8 +156,11 @@ public:
 
 private:
     void control_loop();
-    void run_simulation(double rate);
+    /// `stepped`: on the clock advance_to() steps (free-wheeling).
+    void run_simulation(double rate, bool stepped);
     void run_networked(ArmMode mode, double rate);
+    /// The mode the control loop runs: the simulation while free-wheeling, else the one asked.
+    ArmMode effective_mode() const noexcept;
     bool mode_changed(ArmMode mode, double rate) noexcept;
     void measure_stroke_leads();
     bool servo_changed() const noexcept;
@@ -164,7 +183,9 @@ private:
     const robot::Keyboard keyboard_;
     ArmDriverSettings settings_;
     std::map<double, double> stroke_leads_; ///< period → measured stroke lead (made up front)
-    std::chrono::steady_clock::time_point epoch_;
+    const std::chrono::steady_clock::time_point epoch_;
+    /// s added to the steady clock's time since epoch_: where free-wheeling left the clock.
+    std::atomic<double> steady_offset_{0.0};
 
     rt::SpscRing<robot::Cue> cues_;
     rt::SpscRing<robot::KeyEvent> keys_;
@@ -192,6 +213,14 @@ private:
     std::string message_;
     ControllerAddress address_;
     std::function<void(LinkState, std::string_view)> on_change_;
+
+    // Free-wheeling: the host asks (free_wheel_requested_); the control thread switches
+    // (free_wheeling_) and runs the cycles up to each target the host posts, by number.
+    std::atomic<bool> free_wheel_requested_{false};
+    std::atomic<bool> free_wheeling_{false};
+    std::atomic<double> stepped_now_{0.0};
+    std::atomic<double> step_target_{0.0};
+    std::atomic<std::uint64_t> steps_asked_{0}, steps_done_{0};
 
     std::atomic<bool> quit_{false};
     std::thread thread_;

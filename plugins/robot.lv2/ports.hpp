@@ -19,12 +19,14 @@ enum PortIndex : std::uint32_t {
     port_lead,           ///< control out: s, the cue lead the accompanist must give
     port_joint_1,        ///< control out: rad, the base joint; joint_2 .. joint_6 follow
     port_joint_6 = port_joint_1 + 5,
-    port_cues,         ///< control out: cues planned
-    port_cues_dropped, ///< control out: cues refused (not running, not a playable chord)
-    port_late_cues,    ///< control out: cues that came with less than the required lead
-    port_connections,  ///< control out: connections made to a controller
-    port_lookahead,    ///< control in: servoj's lookahead_time, s
-    port_gain,         ///< control in: servoj's gain
+    port_cues,          ///< control out: cues planned
+    port_cues_dropped,  ///< control out: cues refused (not running, not a playable chord)
+    port_late_cues,     ///< control out: cues that came with less than the required lead
+    port_connections,   ///< control out: connections made to a controller
+    port_lookahead,     ///< control in: servoj's lookahead_time, s
+    port_gain,          ///< control in: servoj's gain
+    port_free_wheeling, ///< control in (lv2:freeWheeling): 1 while the host runs faster than real
+                        ///< time
     port_count
 };
 

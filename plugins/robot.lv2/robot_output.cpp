@@ -139,13 +139,26 @@ void RobotOutput::apply_controls() noexcept {
 }
 
 void RobotOutput::run(std::uint32_t frames) noexcept {
+    // Free-wheeling, the arm is simulated on the host's clock: this period's cues go in at its
+    // start, and the simulation is stepped over it at the end (blocking, as a host that runs
+    // faster than real time allows).
+    const bool free_wheeling = control(port_free_wheeling, 0.0f) > 0.5f;
+    if (free_wheeling != free_wheeling_) {
+        free_wheeling_ = free_wheeling;
+        driver_->request_free_wheel(free_wheeling);
+        if (free_wheeling)
+            driver_->await_free_wheel(); // now() is then the stepped clock
+    }
     const double period_start = driver_->now();
     apply_controls();
-    key_latency_ = mode_ == modes::robot ? 0.0 : static_cast<double>(frames) / sample_rate_;
+    key_latency_ =
+        mode_ == modes::robot && !free_wheeling_ ? 0.0 : static_cast<double>(frames) / sample_rate_;
     read_cues(frames, period_start);
     write_keys(frames, period_start);
     write_outputs();
     last_period_start_ = period_start;
+    if (free_wheeling_)
+        driver_->advance_to(period_start + static_cast<double>(frames) / sample_rate_);
 }
 
 void RobotOutput::read_cues(std::uint32_t frames, double period_start) noexcept {
@@ -239,10 +252,12 @@ void RobotOutput::write_keys(std::uint32_t frames, double period_start) noexcept
     const double previous = last_period_start_ < 0.0 ? period_start : last_period_start_;
     const std::uint8_t channel = static_cast<std::uint8_t>(
         std::clamp(std::lround(control(port_channel, 1.0f)), 1L, 16L) - 1);
+    // A key struck at k goes out in the period after the one k falls in, at its frame there. A
+    // key struck after this period began (the hand's cycle reaches past it) waits for the next
+    // period, and so do the keys after it, in order.
     std::size_t count = 0;
     std::uint32_t last_frame = 0;
-    duet::robot::KeyEvent key;
-    while (count < keys_.size() && driver_->pop_key(key)) {
+    const auto emit = [&](const duet::robot::KeyEvent& key) {
         const double offset = (key.time - previous) * sample_rate_;
         const auto frame = static_cast<std::uint32_t>(
             std::clamp(std::lround(offset), 0L, static_cast<long>(frames == 0 ? 0 : frames - 1)));
@@ -253,7 +268,21 @@ void RobotOutput::write_keys(std::uint32_t frames, double period_start) noexcept
         e.bytes = {static_cast<std::uint8_t>((key.on ? 0x90 : 0x80) | channel),
                    static_cast<std::uint8_t>(std::clamp(key.note, 0, 127)),
                    static_cast<std::uint8_t>(key.on ? std::clamp(key.velocity, 1, 127) : 0)};
-    }
+    };
+    const std::array<duet::robot::KeyEvent, 32> waiting = held_keys_;
+    const std::size_t waiting_count = held_count_;
+    held_count_ = 0;
+    const auto take = [&](const duet::robot::KeyEvent& key) {
+        if ((held_count_ > 0 || key.time >= period_start) && held_count_ < held_keys_.size())
+            held_keys_[held_count_++] = key;
+        else
+            emit(key);
+    };
+    for (std::size_t i = 0; i < waiting_count && count < keys_.size(); ++i)
+        take(waiting[i]);
+    duet::robot::KeyEvent key;
+    while (count < keys_.size() && driver_->pop_key(key))
+        take(key);
     keys_out_.write(static_cast<LV2_Atom_Sequence*>(ports_[port_keys_out]),
                     std::span<const midi::MidiEvent>(keys_.data(), count));
 }

@@ -90,6 +90,10 @@ private:
     double group_lead_ = 0.0; ///< the lead of the group in progress
     std::array<midi::MidiEvent, 128> cue_notes_{};
     std::array<midi::MidiEvent, 256> keys_{};
+    /// Keys struck after the period they were popped in began, waiting for the next period.
+    std::array<duet::robot::KeyEvent, 32> held_keys_{};
+    std::size_t held_count_ = 0;
+    bool free_wheeling_ = false; ///< the host runs faster than real time (lv2:freeWheeling)
     MidiOutput keys_out_;
 
     float mode_ = -1.0f, rate_ = 0.0f, estop_ = -1.0f, auto_reconnect_ = -1.0f;

@@ -55,6 +55,7 @@ inline constexpr const char* late_cues = "late_cues";
 inline constexpr const char* connections = "connections";
 inline constexpr const char* lookahead = "lookahead";
 inline constexpr const char* gain = "gain";
+inline constexpr const char* free_wheeling = "free_wheeling";
 } // namespace symbols
 
 /// Values of the `mode` control (arm::ArmMode).

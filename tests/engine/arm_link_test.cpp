@@ -57,15 +57,15 @@ public:
 };
 
 // The arm's required lead to the millisecond above, as the accompanist must be told it.
-float lead_for(const host::PluginInstance& arm) {
+float lead_for(const host::JackInstance& arm) {
     return static_cast<float>(midi::cue_lead::milliseconds(arm.control(rob::symbols::lead)) /
                               1000.0);
 }
 
 TEST_F(ArmLinkTest, TheAccompanistAnticipatesByTheLeadTheArmNeeds) {
     Rehearsal rehearsal(demo(), options());
-    host::PluginInstance& arm = *rehearsal.robot();
-    host::PluginInstance& accompanist = *rehearsal.accompanist();
+    host::JackInstance& arm = *rehearsal.robot();
+    host::JackInstance& accompanist = *rehearsal.accompanist();
     ASSERT_GT(arm.control(rob::symbols::lead), 0.5f) << "the arm reported no lead on opening";
     // Told before the first note: the constructor waited for the arm's figure.
     EXPECT_FLOAT_EQ(accompanist.control(acc::symbols::lead), lead_for(arm));

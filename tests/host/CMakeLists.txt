@@ -17,6 +17,15 @@ add_executable(duet_test_host world_test.cpp ports_test.cpp urid_map_test.cpp by
 target_link_libraries(duet_test_host PRIVATE duet_host duet_test_support duet_warnings
                       GTest::gtest_main)
 add_dependencies(duet_test_host duet_lv2_accompanist duet_lv2_meter)
+# The offline backend: the project's plugins connected and run from a simulated clock.
+add_executable(duet_test_host_offline offline_graph_test.cpp)
+target_include_directories(duet_test_host_offline PRIVATE "${PROJECT_SOURCE_DIR}/tests/plugins"
+                           "${PROJECT_SOURCE_DIR}/plugins/meter.lv2")
+target_link_libraries(duet_test_host_offline PRIVATE duet_host duet_test_support duet_warnings
+                      GTest::gmock GTest::gtest_main)
+add_dependencies(duet_test_host_offline duet_lv2_accompanist duet_lv2_meter duet_lv2_robot)
+gtest_discover_tests(duet_test_host_offline DISCOVERY_TIMEOUT 30
+                     PROPERTIES LABELS "host" ENVIRONMENT "LV2_PATH=${host_test_lv2_path}")
 gtest_discover_tests(duet_test_host DISCOVERY_TIMEOUT 30
                      PROPERTIES LABELS "host" ENVIRONMENT "LV2_PATH=${host_test_lv2_path}")
 

@@ -14,7 +14,7 @@ using ::testing::HasSubstr;
 
 TEST_F(HostJackTest, APluginThatIsNotInstalledIsNamed) {
     try {
-        PluginInstance instance(world, "urn:duet:test:host:not-installed", options());
+        JackInstance instance(world, "urn:duet:test:host:not-installed", options());
         FAIL() << "hosted a plugin that is not installed";
     } catch (const PluginNotFound& error) {
         EXPECT_THAT(error.what(), HasSubstr("<urn:duet:test:host:not-installed>"));
@@ -24,7 +24,7 @@ TEST_F(HostJackTest, APluginThatIsNotInstalledIsNamed) {
 
 TEST_F(HostJackTest, APluginThatFailsToInstantiateIsNamedAndItsClientIsGone) {
     try {
-        PluginInstance instance(world, "urn:duet:test:host:no-descriptor", options());
+        JackInstance instance(world, "urn:duet:test:host:no-descriptor", options());
         FAIL() << "instantiated a plugin whose binary has no descriptor for it";
     } catch (const InstantiationError& error) {
         EXPECT_THAT(error.what(), HasSubstr("'Duet Test No Descriptor'"));
@@ -37,7 +37,7 @@ TEST_F(HostJackTest, APluginThatFailsToInstantiateIsNamedAndItsClientIsGone) {
 
 TEST_F(HostJackTest, AMissingRequiredFeatureIsNamed) {
     try {
-        PluginInstance instance(world, "urn:duet:test:host:needs-unobtainium", options());
+        JackInstance instance(world, "urn:duet:test:host:needs-unobtainium", options());
         FAIL() << "instantiated a plugin that requires a feature no host has";
     } catch (const MissingFeature& error) {
         EXPECT_THAT(error.what(), HasSubstr("'Duet Test Unobtainium'"));
@@ -48,7 +48,7 @@ TEST_F(HostJackTest, AMissingRequiredFeatureIsNamed) {
 
 TEST_F(HostJackTest, AMissingRequiredOptionIsNamed) {
     try {
-        PluginInstance instance(world, "urn:duet:test:host:needs-an-option", options());
+        JackInstance instance(world, "urn:duet:test:host:needs-an-option", options());
         FAIL() << "instantiated a plugin that requires an option no host gives";
     } catch (const MissingFeature& error) {
         EXPECT_THAT(error.what(), HasSubstr("'Duet Test Option'"));
@@ -60,7 +60,7 @@ TEST_F(HostJackTest, AMissingRequiredOptionIsNamed) {
 TEST_F(HostJackTest, AControlQueueThatNobodyDrainsReportsItselfFull) {
     InstanceOptions small = options();
     small.control_queue = 4;
-    PluginInstance instance(world, accompanist_uri, small);
+    JackInstance instance(world, accompanist_uri, small);
     server.stop(); // the audio thread takes no more changes
     bool refused = false;
     for (int i = 0; i < 100 && !refused; ++i) {
@@ -79,7 +79,7 @@ TEST(HostJackErrors, NoJackServerIsAJackErrorNamingTheServer) {
     InstanceOptions options;
     options.server = "duet-host-test-absent-" + std::to_string(getpid());
     try {
-        PluginInstance instance(world, accompanist_uri, options);
+        JackInstance instance(world, accompanist_uri, options);
         FAIL() << "hosted a plugin without a JACK server";
     } catch (const jack::JackError& error) {
         EXPECT_THAT(error.what(), HasSubstr("'Duet Accompanist'"));

@@ -39,7 +39,7 @@ std::vector<Event> relative(const std::vector<jack::MidiEvent>& recorded, jack_n
 
 class HostedAccompanist : public HostJackTest {
 protected:
-    PluginInstance accompanist{world, accompanist_uri, options()};
+    JackInstance accompanist{world, accompanist_uri, options()};
     jack::MidiPlayer player{melody(), server.client_name("player"), server.name()};
     jack::MidiRecorder chords{4096, server.client_name("chords"), server.name()};
     jack::MidiRecorder cues{4096, server.client_name("cues"), server.name()};

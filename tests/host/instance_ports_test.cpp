@@ -1,4 +1,4 @@
-// A PluginInstance is a JACK client named after its plugin, with JACK ports named after the
+// A JackInstance is a JACK client named after its plugin, with JACK ports named after the
 // plugin's port symbols; its control inputs reach the plugin and its outputs come back.
 #include "jack_fixture.hpp"
 #include "support/eventually.hpp"
@@ -11,7 +11,7 @@ namespace {
 using duet::test::eventually;
 
 TEST_F(HostJackTest, TheClientAndItsPortsAreNamedAfterThePlugin) {
-    PluginInstance instance(world, accompanist_uri, options());
+    JackInstance instance(world, accompanist_uri, options());
     EXPECT_EQ(instance.client_name(), "Duet Accompanist");
     EXPECT_EQ(instance.name(), "Duet Accompanist");
     EXPECT_EQ(ports_of("Duet Accompanist"),
@@ -36,7 +36,7 @@ TEST_F(HostJackTest, TheClientAndItsPortsAreNamedAfterThePlugin) {
 }
 
 TEST_F(HostJackTest, OnlyMidiAtomPortsBecomeJackPorts) {
-    PluginInstance meter(world, meter_uri, options());
+    JackInstance meter(world, meter_uri, options());
     EXPECT_EQ(meter.client_name(), "Duet Meter");
     EXPECT_EQ(ports_of("Duet Meter"),
               (std::set<std::string>{"Duet Meter:human_in", "Duet Meter:partner_in",
@@ -44,8 +44,8 @@ TEST_F(HostJackTest, OnlyMidiAtomPortsBecomeJackPorts) {
 }
 
 TEST_F(HostJackTest, TwoInstancesOfOnePluginAreTwoClients) {
-    PluginInstance first(world, accompanist_uri, options());
-    PluginInstance second(world, accompanist_uri, options());
+    JackInstance first(world, accompanist_uri, options());
+    JackInstance second(world, accompanist_uri, options());
     EXPECT_NE(first.client_name(), second.client_name());
     EXPECT_THAT(second.client_name(), ::testing::StartsWith("Duet Accompanist"));
     EXPECT_EQ(ports_of(second.client_name()).size(), 3u);
@@ -54,7 +54,7 @@ TEST_F(HostJackTest, TwoInstancesOfOnePluginAreTwoClients) {
 TEST_F(HostJackTest, AClientNameCanBeChosen) {
     InstanceOptions chosen = options();
     chosen.client_name = server.client_name("accompanist");
-    PluginInstance instance(world, accompanist_uri, chosen);
+    JackInstance instance(world, accompanist_uri, chosen);
     EXPECT_EQ(instance.client_name(), chosen.client_name);
     EXPECT_EQ(ports_of(chosen.client_name).size(), 3u);
 }
@@ -62,7 +62,7 @@ TEST_F(HostJackTest, AClientNameCanBeChosen) {
 // The accompanist reports its tempo prior on tracked_tempo while no phrase runs: a value set
 // from this thread goes through the control queue into the plugin, and its output comes back.
 TEST_F(HostJackTest, AControlChangeReachesThePluginAndItsOutputComesBack) {
-    PluginInstance instance(world, accompanist_uri, options());
+    JackInstance instance(world, accompanist_uri, options());
     EXPECT_FLOAT_EQ(instance.control("tempo"), 90.0f); // the default
     ASSERT_TRUE(eventually([&] { return instance.control("tracked_tempo") == 90.0f; }));
 
@@ -80,7 +80,7 @@ TEST_F(HostJackTest, AControlChangeReachesThePluginAndItsOutputComesBack) {
 // The meter rebuilds its analyser on its worker when its grid settings change, and asks again
 // only once the answer has come back to its audio thread: two changes, two requests worked.
 TEST_F(HostJackTest, RunsThePluginsWorkerAndDeliversItsResponses) {
-    PluginInstance meter(world, meter_uri, options());
+    JackInstance meter(world, meter_uri, options());
     ASSERT_TRUE(eventually([&] { return meter.periods() > 2; }));
     EXPECT_EQ(meter.work_done(), 0u);
     meter.set_control("tempo", 100.0f);
@@ -93,7 +93,7 @@ TEST_F(HostJackTest, RunsThePluginsWorkerAndDeliversItsResponses) {
 // JACK's buffer size changes under a running instance: the plugin is deactivated, told the new
 // block length and activated again, and goes on running.
 TEST_F(HostJackTest, FollowsABufferSizeChange) {
-    PluginInstance instance(world, accompanist_uri, options());
+    JackInstance instance(world, accompanist_uri, options());
     ASSERT_TRUE(eventually([&] { return instance.periods() > 2; }));
     if (jack_set_buffer_size(observer.handle(), 512) != 0)
         GTEST_SKIP() << "this jackd's dummy backend does not change its buffer size";

@@ -1,4 +1,4 @@
-// A PluginInstance's state saved to a string and restored onto a fresh instance, and presets.
+// A JackInstance's state saved to a string and restored onto a fresh instance, and presets.
 #include "host/host_error.hpp"
 #include "jack_fixture.hpp"
 #include "support/eventually.hpp"
@@ -14,7 +14,7 @@ using duet::test::eventually;
 using ::testing::HasSubstr;
 
 // Waits until the audio thread has taken every queued change and run the plugin since.
-void settle(PluginInstance& instance) {
+void settle(JackInstance& instance) {
     ASSERT_TRUE(eventually([&] { return instance.pending_control_changes() == 0; }));
     const std::uint64_t periods = instance.periods();
     ASSERT_TRUE(eventually([&] { return instance.periods() >= periods + 2; }));
@@ -25,7 +25,7 @@ const std::map<std::string, float> settings = {
     {"lead", 0.25f},   {"anticipate", 1.0f}, {"velocity", 0.0f}, {"strokes", 2.0f}};
 
 TEST_F(HostJackTest, AStateSavedToAStringRestoresOntoAFreshInstance) {
-    PluginInstance original(world, accompanist_uri, options());
+    JackInstance original(world, accompanist_uri, options());
     for (const auto& [symbol, value] : settings)
         original.set_control(symbol, value);
     settle(original);
@@ -34,7 +34,7 @@ TEST_F(HostJackTest, AStateSavedToAStringRestoresOntoAFreshInstance) {
     EXPECT_THAT(state, HasSubstr("\"tempo\""));
     EXPECT_THAT(state, HasSubstr("133"));
 
-    PluginInstance fresh(world, accompanist_uri, options());
+    JackInstance fresh(world, accompanist_uri, options());
     EXPECT_FLOAT_EQ(fresh.control("tempo"), 90.0f);
     fresh.restore_state(state);
     for (const auto& [symbol, value] : settings)
@@ -50,7 +50,7 @@ TEST_F(HostJackTest, AStateSavedToAStringRestoresOntoAFreshInstance) {
 // plays in) is restored into the plugin, not only the port values: a state whose saved key
 // differs from its key port's value brings the saved key, which holds while the port stays put.
 TEST_F(HostJackTest, ThePluginsOwnStateIsRestoredAsWellAsThePorts) {
-    PluginInstance original(world, accompanist_uri, options());
+    JackInstance original(world, accompanist_uri, options());
     original.set_control("key", 7.0f); // G
     settle(original);
     std::string state = original.save_state();
@@ -59,7 +59,7 @@ TEST_F(HostJackTest, ThePluginsOwnStateIsRestoredAsWellAsThePorts) {
     ASSERT_NE(at, std::string::npos) << state;
     state.replace(at, saved_key.size(), "<http://duet-music.org/plugins/accompanist#key> \"D\"");
 
-    PluginInstance fresh(world, accompanist_uri, options());
+    JackInstance fresh(world, accompanist_uri, options());
     fresh.restore_state(state);
     settle(fresh);
     EXPECT_FLOAT_EQ(fresh.control("key"), 7.0f);
@@ -68,8 +68,8 @@ TEST_F(HostJackTest, ThePluginsOwnStateIsRestoredAsWellAsThePorts) {
 }
 
 TEST_F(HostJackTest, AStateOfAnotherPluginOrNoStateIsRefused) {
-    PluginInstance accompanist(world, accompanist_uri, options());
-    PluginInstance meter(world, meter_uri, options());
+    JackInstance accompanist(world, accompanist_uri, options());
+    JackInstance meter(world, meter_uri, options());
     const std::string meter_state = meter.save_state();
     try {
         accompanist.restore_state(meter_state);
@@ -83,7 +83,7 @@ TEST_F(HostJackTest, AStateOfAnotherPluginOrNoStateIsRefused) {
 
 // The project's plugins ship no presets; the host tests' bundle adds one for the accompanist.
 TEST_F(HostJackTest, ListsAndLoadsAPreset) {
-    PluginInstance instance(world, accompanist_uri, options());
+    JackInstance instance(world, accompanist_uri, options());
     const std::vector<PresetInfo> presets = instance.presets();
     ASSERT_EQ(presets.size(), 1u);
     EXPECT_EQ(presets[0].uri, "urn:duet:test:host:preset:slow-template");
@@ -100,7 +100,7 @@ TEST_F(HostJackTest, ListsAndLoadsAPreset) {
 }
 
 TEST_F(HostJackTest, TheMeterHasNoPresets) {
-    PluginInstance meter(world, meter_uri, options());
+    JackInstance meter(world, meter_uri, options());
     EXPECT_TRUE(meter.presets().empty());
 }
 

@@ -2,7 +2,7 @@
 // What the host engine's JACK tests share: a private jackd (48 kHz, 1024-frame periods, as the
 // jalv tests use: the test machine is shared and loaded), the LV2 world, and a second client that
 // looks at the server's graph.
-#include "host/plugin_instance.hpp"
+#include "host/jack_instance.hpp"
 #include "host/world.hpp"
 #include "jack/client.hpp"
 #include "support/jack_server.hpp"

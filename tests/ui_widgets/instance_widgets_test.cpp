@@ -24,7 +24,7 @@
 namespace duet::ui::test {
 namespace {
 
-using duet::host::PluginInstance;
+using duet::host::JackInstance;
 using duet::test::eventually;
 using duet::window::InstanceSurface;
 namespace robot_plugin = duet::plugins::robot;
@@ -42,7 +42,7 @@ protected:
 };
 
 TEST_F(InstanceWidgets, TheAccompanistsStripMovesThePlugin) {
-    PluginInstance instance(world, host::test::accompanist_uri, options());
+    JackInstance instance(world, host::test::accompanist_uri, options());
     InstanceSurface surface(world, instance);
     EXPECT_EQ(surface.name(), "Duet Accompanist");
     PluginStrip strip(surface);
@@ -77,7 +77,7 @@ TEST_F(InstanceWidgets, TheAccompanistsStripMovesThePlugin) {
 }
 
 TEST_F(InstanceWidgets, TheRobotsStripAndPanelStopTheArm) {
-    PluginInstance instance(world, robot_plugin::uris::plugin, options());
+    JackInstance instance(world, robot_plugin::uris::plugin, options());
     InstanceSurface surface(world, instance);
     PluginStrip strip(surface);
     EXPECT_NE(qobject_cast<QComboBox*>(strip.control_widget("mode")), nullptr);

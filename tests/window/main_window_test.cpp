@@ -109,7 +109,7 @@ TEST_F(MainWindowTest, AStripsControlsChangeThePluginsSettings) {
     auto* octave = qobject_cast<QSpinBox*>(accompanist->control_widget("octave"));
     ASSERT_NE(octave, nullptr);
     octave->setValue(5);
-    host::PluginInstance* plugin = window.rehearsal()->accompanist();
+    host::JackInstance* plugin = window.rehearsal()->accompanist();
     EXPECT_FLOAT_EQ(plugin->control("octave"), 5.0f);
     auto* tempo = qobject_cast<QSlider*>(accompanist->control_widget("tempo"));
     ASSERT_NE(tempo, nullptr);

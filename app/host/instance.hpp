@@ -1,13 +1,12 @@
 #pragma once
 
+#include "host/atom_sequences.hpp"
 #include "host/host_error.hpp"
 #include "host/host_features.hpp"
-#include "host/midi_bridge.hpp"
 #include "host/plugin_log.hpp"
 #include "host/port_info.hpp"
 #include "host/worker.hpp"
 #include "host/world.hpp"
-#include "jack/client.hpp"
 #include "rt/spsc_ring.hpp"
 
 #include <atomic>
@@ -35,9 +34,9 @@ struct ControlChange {
     float value = 0.0f;
 };
 
-/// How to run an instance.
+/// How to run an instance, whatever runs it.
 struct InstanceOptions {
-    std::string server;      ///< JACK server; empty: the default one ($JACK_DEFAULT_SERVER)
+    std::string server;      ///< JACK server (JackInstance); empty: the default one
     std::string client_name; ///< empty: the plugin's doap:name (JACK may append a suffix)
     /// Bytes of each atom port's buffer when its rsz:minimumSize asks for no more.
     std::uint32_t atom_capacity = 8192;
@@ -45,65 +44,83 @@ struct InstanceOptions {
     LogSink log_sink;                 ///< empty: lines on stderr
 };
 
-/// One LV2 plugin instance, running as its own JACK client, as jalv runs one.
+/// What a backend gives an Instance each period: the buffers behind its ports. Called from the
+/// thread that runs the instance (JACK's process thread, or an offline render's); never
+/// allocates, locks or throws.
+class PortIo {
+public:
+    virtual ~PortIo() = default;
+    /// The audio or CV buffer of port `index` for this period (`frames` floats), or null when
+    /// the port has none (the plugin is then given none to read or write).
+    virtual float* audio(std::uint32_t index, std::uint32_t frames) noexcept = 0;
+    /// Appends to input `sequence` the MIDI that reached atom input `index` this period.
+    virtual void midi_in(std::uint32_t index, LV2_Atom_Sequence* sequence, std::uint32_t capacity,
+                         MidiCounts& counts) noexcept = 0;
+    /// Takes what atom output `index` holds once the period is over: what the plugin wrote, or,
+    /// in a period it was not run, nothing (or All Notes Off, the first period it is bypassed).
+    virtual void atom_out(std::uint32_t index, const LV2_Atom_Sequence* sequence,
+                          std::uint32_t capacity, std::uint32_t frames,
+                          MidiCounts& counts) noexcept = 0;
+};
+
+/// How an instance is run: by JACK at the pace of the sound card, or offline, faster than real
+/// time.
+enum class Pace {
+    live,       ///< the worker on its own thread; lv2:freeWheeling 0
+    free_wheel, ///< the worker synchronous, so a render comes out the same every time;
+                ///< lv2:freeWheeling 1
+};
+
+/// One LV2 plugin instance and its ports, as a host core holds it (jalv's instance): the lilv
+/// instance, the buffers behind every port, the features (URID map, log, worker, options), the
+/// control queue, state, presets and bypass. It is not tied to any audio system: a backend runs
+/// it by calling process() once a period with the buffers of its ports (PortIo): JackInstance
+/// makes it a JACK client; OfflineGraph runs several, connected, from a simulated clock.
 ///
-/// The JACK client is named after the plugin's doap:name ("Duet Accompanist"); each audio and CV
-/// port becomes a JACK audio port and each atom port that supports midi:MidiEvent a JACK MIDI
-/// port, named after the port's symbol ("Duet Accompanist:melody_in"). Control ports have no JACK
-/// port: set_control() and control() reach them. Other atom ports get an empty sequence (inputs)
-/// or a buffer whose contents are dropped (outputs).
-///
-/// Threads. The owner's thread (the GUI's: one non-real-time thread) makes the instance and
-/// calls its methods; World is used from the same thread. The JACK process thread runs the
-/// plugin once per period at JACK's buffer size: it applies the queued control changes (a
-/// lock-free SPSC ring of (port, value), drained at the start of the period), converts JACK MIDI
-/// into atom sequences with the events' frames, runs the plugin, delivers worker responses,
-/// converts the output sequences' midi:MidiEvent atoms back to JACK MIDI (dropping and counting
-/// what does not fit) and publishes control outputs into atomics. It never allocates, locks or
-/// throws. A helper thread per instance runs the plugin's worker (when it has one) and writes
-/// its log.
+/// Threads. The owner's thread (one non-real-time thread: the GUI's, the headless loop, an
+/// offline render) makes the instance and calls its methods; World is used from the same thread.
+/// The process thread calls process(): it applies the queued control changes (a lock-free SPSC
+/// ring of (port, value), drained at the start of the period), tells the plugin where the host's
+/// clock is when it moved, fills the input sequences through the backend, runs the plugin,
+/// delivers worker responses, hands the outputs to the backend and publishes control outputs into
+/// atomics. It never allocates, locks or throws. A helper thread per instance runs the plugin's
+/// worker (live, when it has one) and writes its log.
 ///
 /// Pausing. Where the LV2 threading rules forbid calling the plugin concurrently with run()
-/// (state restore without state:threadSafeRestore, deactivate and activate around a buffer-size
-/// change) the instance pauses processing: the owner raises a flag and waits until the process
-/// callback is out of the plugin; the callback sees the flag and outputs silence (empty MIDI)
-/// instead of running the plugin, until the flag drops. No lock is ever taken on the audio
-/// thread.
+/// (state restore without state:threadSafeRestore, deactivate and activate around a block-length
+/// change) the instance pauses processing: the owner raises a flag and waits until process() is
+/// out of the plugin; process() sees the flag and outputs silence (empty MIDI) instead of running
+/// the plugin, until the flag drops. No lock is ever taken on the process thread.
 ///
-/// Buffer-size changes. JACK's buffer-size callback pauses the instance, deactivates the plugin,
-/// updates the block length in the options (calling the options interface when the plugin has
-/// one), and activates it again. Plugins reset their running state on activate (the accompanist
-/// ends its phrase). Periods whose length differs from the block length the plugin was told
-/// are skipped (silence) and counted.
-class PluginInstance final : private jack::ProcessHandler {
+/// Block length. set_block_length() pauses the instance, deactivates the plugin, updates the
+/// block length in the options (calling the options interface when the plugin has one), and
+/// activates it again. Plugins reset their running state on activate (the accompanist ends its
+/// phrase). Periods whose length differs from the block length the plugin was told are skipped
+/// (silence) and counted.
+class Instance {
 public:
-    /// Instantiates plugin `uri` from `world` at JACK's sample rate and block length, opens its
-    /// JACK client with its ports and activates it. Throws PluginNotFound, MissingFeature,
-    /// InstantiationError (naming the plugin), jack::JackError (naming the client and server: no
-    /// server, a port that cannot be registered) or HostError; on any of them, nothing is left
-    /// behind (no JACK client, no instance).
-    PluginInstance(World& world, const std::string& uri, InstanceOptions options = {});
-    ~PluginInstance();
-    PluginInstance(const PluginInstance&) = delete;
-    PluginInstance& operator=(const PluginInstance&) = delete;
+    /// Instantiates plugin `uri` from `world` at `sample_rate` and `block_length` and activates
+    /// it. Throws PluginNotFound, MissingFeature, InstantiationError (naming the plugin) or
+    /// HostError; on any of them, nothing is left behind.
+    Instance(World& world, const std::string& uri, double sample_rate, std::uint32_t block_length,
+             const InstanceOptions& options = {}, Pace pace = Pace::live);
+    virtual ~Instance();
+    Instance(const Instance&) = delete;
+    Instance& operator=(const Instance&) = delete;
 
     const std::string& uri() const { return uri_; }
     /// The plugin's doap:name.
     const std::string& name() const { return name_; }
-    jack::Client& client() { return client_; }
-    /// The name JACK gave the client.
-    const std::string& client_name() const { return client_.name(); }
+    double sample_rate() const { return sample_rate_; }
+    Pace pace() const { return pace_; }
 
     const std::vector<PortInfo>& ports() const { return ports_; }
     /// The port of symbol `symbol`; throws HostError naming it when there is none.
     const PortInfo& port(const std::string& symbol) const;
-    /// The full JACK name of the port of symbol `symbol` ("Duet Accompanist:melody_in"); throws
-    /// HostError when that port has no JACK port (a control port, or a non-MIDI atom port).
-    std::string jack_port_name(const std::string& symbol) const;
 
-    /// Queues `value` for input control port `symbol` (or index `index`); the audio thread
+    /// Queues `value` for input control port `symbol` (or index `index`); the process thread
     /// applies it at the start of its next period, and control() returns it at once. Throws
-    /// HostError when the port is not an input control port or the queue is full (the audio
+    /// HostError when the port is not an input control port or the queue is full (the process
     /// thread is not taking changes: its server has stopped). Values are not clamped.
     void set_control(const std::string& symbol, float value);
     void set_control(std::uint32_t index, float value);
@@ -111,7 +128,7 @@ public:
     /// restored) value, for outputs what the plugin wrote in the latest period.
     float control(const std::string& symbol) const;
     float control(std::uint32_t index) const;
-    /// Control changes queued but not yet applied by the audio thread.
+    /// Control changes queued but not yet applied by the process thread.
     std::size_t pending_control_changes() const { return controls_.size(); }
 
     /// The instance's state in Turtle (lilv_state_to_string): the input control ports' values and
@@ -140,8 +157,10 @@ public:
     /// StateError when it cannot be loaded.
     void load_preset(const std::string& uri);
 
-    /// The block length the plugin runs at (JACK's buffer size).
+    /// The block length the plugin runs at.
     std::uint32_t block_length() const { return block_length_.load(std::memory_order_acquire); }
+    /// Tells the plugin its block length is now `frames` (see the class comment). Owner's thread.
+    void set_block_length(std::uint32_t frames);
     /// Periods the plugin has run, and periods skipped (paused, or not at the block length).
     std::uint64_t periods() const { return periods_.load(std::memory_order_acquire); }
     std::uint64_t skipped_periods() const { return skipped_.load(std::memory_order_relaxed); }
@@ -159,37 +178,44 @@ public:
     /// Worker requests the plugin's work() has handled, and requests refused (queue full).
     std::size_t work_done() const { return worker_.worked(); }
     std::size_t work_refused() const { return worker_.refused(); }
-    /// Log messages from the audio thread lost because the log's ring was full.
+    /// Log messages from the process thread lost because the log's ring was full.
     std::size_t log_dropped() const { return log_.dropped(); }
+    /// Writes the log lines the process thread queued (the worker's thread does it every 20 ms;
+    /// an offline render that outruns it may call this too). Owner's thread.
+    void flush_log() { log_.flush(); }
     /// Whether the plugin's restore is thread-safe (state:threadSafeRestore).
     bool thread_safe_restore() const { return thread_safe_restore_; }
+
+    /// The URIDs of the atoms the process thread reads and writes (for a backend's conversions).
+    const AtomUrids& atom_urids() const noexcept { return atom_urids_; }
+
+    /// Process thread: runs one period of `frames` frames beginning at `clock`, the host's clock
+    /// (a frame count that only grows while the transport rolls). When `clock` is not where the
+    /// last period left it (the first period, cycles the backend skipped, periods this instance
+    /// missed), every input that supports time:Position is told where it is.
+    void process(std::uint32_t frames, std::int64_t clock, PortIo& io) noexcept;
 
 private:
     struct InstanceDeleter {
         void operator()(LilvInstance* instance) const { lilv_instance_free(instance); }
     };
-    /// While it lives, the audio thread does not run the plugin.
+    /// While it lives, the process thread does not run the plugin.
     class Pause {
     public:
-        explicit Pause(PluginInstance& instance);
+        explicit Pause(Instance& instance);
         ~Pause();
         Pause(const Pause&) = delete;
         Pause& operator=(const Pause&) = delete;
 
     private:
-        PluginInstance& instance_;
+        Instance& instance_;
     };
 
-    void process(jack_nframes_t frames) noexcept override;
-    /// Empties the output ports' buffers (MIDI cleared, audio zeroed); with `all_notes_off`, each
-    /// MIDI output then carries All Notes Off (CC 123) on its 16 channels.
-    void silence_outputs(jack_nframes_t frames, bool all_notes_off) noexcept;
-    void skip_period(jack_nframes_t frames) noexcept;
-    void bypass_period(jack_nframes_t frames) noexcept;
-    static int on_buffer_size(jack_nframes_t frames, void* self) noexcept;
-    void change_block_length(jack_nframes_t frames);
+    /// A period the plugin is not run: audio outputs zeroed, atom outputs empty (with
+    /// `all_notes_off`, each MIDI output carries All Notes Off (CC 123) on its 16 channels),
+    /// handed to the backend.
+    void silence_outputs(std::uint32_t frames, bool all_notes_off, PortIo& io) noexcept;
     void connect_buffers();
-    void register_jack_ports();
     void restore(const LilvState* state);
     std::uint32_t index_of(const std::string& symbol) const;
     LV2_Atom_Sequence* sequence(std::uint32_t index) noexcept {
@@ -205,6 +231,8 @@ private:
     std::string uri_;
     std::string name_;
     InstanceOptions options_;
+    double sample_rate_;
+    Pace pace_;
     std::vector<PortInfo> ports_;
     bool thread_safe_restore_ = false;
     AtomUrids atom_urids_;
@@ -212,20 +240,18 @@ private:
 
     PluginLog log_;
     Worker worker_;
-    jack::Client client_;
     std::unique_ptr<HostFeatures> features_;
 
     // Port storage, by port index: control values (the plugin's buffers), their published copies,
-    // atom buffers (8-byte aligned) and their capacities, JACK ports.
+    // atom buffers (8-byte aligned) and their capacities.
     std::vector<float> control_values_;
     std::unique_ptr<std::atomic<float>[]> published_;
     std::vector<std::unique_ptr<std::uint64_t[]>> atom_buffers_;
     std::vector<std::uint32_t> atom_capacity_;
-    std::vector<std::optional<jack::Port>> jack_ports_;
     rt::SpscRing<ControlChange> controls_;
     std::mutex control_producer_; ///< one producer at a time into controls_ (non-real-time side)
     /// Held (non-real-time side) by whatever pauses and calls the plugin's instantiation-class
-    /// functions: restore, preset loading, the buffer-size change.
+    /// functions: restore, preset loading, the block-length change.
     std::mutex instance_mutex_;
     mutable std::vector<float> saved_values_; ///< save_state's snapshot of the control values
     std::string restore_problem_;             ///< set_port_value's complaint during a restore
@@ -239,13 +265,10 @@ private:
     std::atomic<bool> in_process_{false};
     std::atomic<bool> bypass_{false};
     bool bypassing_ = false; ///< the process thread's: the last period was bypassed
-    // The process thread's: the host's clock (JACK's frame time in 64 bits) and whether the
-    // plugin ran the last period, so knows where the clock is.
-    bool clock_started_ = false;
+    /// The process thread's: whether the plugin knows where the clock is (it ran the last
+    /// period), and where that period left it.
     bool clock_known_ = false;
-    std::int64_t clock_ = 0;
-    jack_nframes_t last_period_start_ = 0;
-    jack_nframes_t last_frames_ = 0;
+    std::int64_t next_clock_ = 0;
     std::atomic<std::uint64_t> periods_{0};
     std::atomic<std::uint64_t> skipped_{0};
     std::atomic<std::size_t> midi_dropped_{0};

@@ -1,4 +1,4 @@
-#include "host/plugin_instance.hpp"
+#include "host/instance.hpp"
 
 #include "host/host_error.hpp"
 
@@ -7,7 +7,6 @@
 #include <cstring>
 #include <thread>
 
-#include <jack/midiport.h>
 #include <lv2/atom/atom.h>
 #include <lv2/buf-size/buf-size.h>
 #include <lv2/midi/midi.h>
@@ -30,21 +29,13 @@ const LilvPlugin* runnable(const World& world, const std::string& uri) {
     return plugin;
 }
 
-std::string client_name_for(const std::string& requested, const std::string& name) {
-    std::string client = requested.empty() ? name : requested;
-    const auto limit = static_cast<std::size_t>(jack_client_name_size() - 1);
-    if (client.size() > limit)
-        client.resize(limit);
-    return client;
-}
-
 std::uint32_t rounded_to_8(std::uint32_t bytes) {
     return (bytes + 7u) & ~7u;
 }
 
 } // namespace
 
-PluginInstance::Pause::Pause(PluginInstance& instance) : instance_(instance) {
+Instance::Pause::Pause(Instance& instance) : instance_(instance) {
     instance_.pause_requests_.fetch_add(1, std::memory_order_seq_cst);
     // The audio thread marks itself in the callback before it looks at the pause requests, so
     // once it is seen out of the callback, later callbacks see the request and skip the plugin.
@@ -52,17 +43,18 @@ PluginInstance::Pause::Pause(PluginInstance& instance) : instance_(instance) {
         std::this_thread::sleep_for(std::chrono::microseconds(200));
 }
 
-PluginInstance::Pause::~Pause() {
+Instance::Pause::~Pause() {
     instance_.pause_requests_.fetch_sub(1, std::memory_order_seq_cst);
 }
 
-PluginInstance::PluginInstance(World& world, const std::string& uri, InstanceOptions options)
+Instance::Instance(World& world, const std::string& uri, double sample_rate,
+                   std::uint32_t block_length, const InstanceOptions& options, Pace pace)
     : world_(world), plugin_(runnable(world, uri)), uri_(uri), name_(plugin_name(plugin_)),
-      options_(std::move(options)), ports_(describe_ports(world, plugin_)),
+      options_(options), sample_rate_(sample_rate), pace_(pace),
+      ports_(describe_ports(world, plugin_)),
       thread_safe_restore_(
           lilv_plugin_has_feature(plugin_, world.nodes().state_thread_safe_restore)),
       log_(name_, world.urids(), options_.log_sink),
-      client_(client_name_for(options_.client_name, name_), options_.server),
       controls_(std::max<std::size_t>(options_.control_queue, 1)) {
     UridMap& urids = world_.urids();
     atom_urids_ = {
@@ -77,15 +69,16 @@ PluginInstance::PluginInstance(World& world, const std::string& uri, InstanceOpt
     saved_values_.assign(count, 0.0f);
     atom_buffers_.resize(count);
     atom_capacity_.assign(count, 0);
-    jack_ports_.resize(count);
     std::uint32_t sequence_size = rounded_to_8(std::max<std::uint32_t>(options_.atom_capacity, 64));
     for (const PortInfo& port : ports_) {
         if (port.kind == PortKind::other && !port.connection_optional)
             throw HostError("LV2 plugin '" + name_ + "' <" + uri_ + ">: port '" + port.symbol +
                             "' is of a kind this host cannot connect");
         if (port.kind == PortKind::control) {
-            control_values_[port.index] = port.default_value;
-            published_[port.index].store(port.default_value, std::memory_order_relaxed);
+            const float value =
+                port.free_wheeling ? (pace_ == Pace::free_wheel ? 1.0f : 0.0f) : port.default_value;
+            control_values_[port.index] = value;
+            published_[port.index].store(value, std::memory_order_relaxed);
         }
         if (port.kind == PortKind::atom) {
             const std::uint32_t capacity = rounded_to_8(
@@ -96,8 +89,7 @@ PluginInstance::PluginInstance(World& world, const std::string& uri, InstanceOpt
         }
     }
 
-    const jack_nframes_t sample_rate = client_.sample_rate();
-    const jack_nframes_t block = client_.buffer_size();
+    const std::uint32_t block = block_length;
     BlockOptions block_options;
     block_options.sample_rate = static_cast<float>(sample_rate);
     block_options.block_length = static_cast<std::int32_t>(block);
@@ -111,7 +103,7 @@ PluginInstance::PluginInstance(World& world, const std::string& uri, InstanceOpt
         lilv_node_free(power_of_two);
         if (needed)
             throw MissingFeature("LV2 plugin '" + name_ + "' <" + uri_ + "> requires feature <" +
-                                 LV2_BUF_SIZE__powerOf2BlockLength + ">, but JACK's buffer size " +
+                                 LV2_BUF_SIZE__powerOf2BlockLength + ">, but the block length " +
                                  std::to_string(block) + " is not a power of two");
     }
 
@@ -120,7 +112,8 @@ PluginInstance::PluginInstance(World& world, const std::string& uri, InstanceOpt
         throw InstantiationError("LV2 plugin '" + name_ + "' <" + uri_ +
                                  "> failed to instantiate (its binary did not load, has no "
                                  "descriptor for this URI, or refused the sample rate " +
-                                 std::to_string(sample_rate) + " Hz or the features given)");
+                                 std::to_string(static_cast<long>(sample_rate)) +
+                                 " Hz or the features given)");
     try {
         connect_buffers();
         options_interface_ =
@@ -139,18 +132,13 @@ PluginInstance::PluginInstance(World& world, const std::string& uri, InstanceOpt
         }
         lilv_instance_activate(instance_.get());
         plugin_active_ = true;
-        register_jack_ports();
         const auto* work = static_cast<const LV2_Worker_Interface*>(
             lilv_instance_get_extension_data(instance_.get(), LV2_WORKER__interface));
-        worker_.start(work, lilv_instance_get_handle(instance_.get()), [this] { log_.flush(); });
+        worker_.start(
+            work, lilv_instance_get_handle(instance_.get()), [this] { log_.flush(); },
+            pace_ == Pace::free_wheel ? Worker::Mode::synchronous : Worker::Mode::threaded);
         block_length_.store(block, std::memory_order_release);
-        if (jack_set_buffer_size_callback(client_.handle(), &PluginInstance::on_buffer_size,
-                                          this) != 0)
-            throw jack::JackError("JACK client '" + client_.name() +
-                                  "' cannot watch for buffer-size changes");
-        client_.activate(*this);
     } catch (...) {
-        client_.deactivate();
         worker_.stop();
         if (plugin_active_)
             lilv_instance_deactivate(instance_.get());
@@ -158,18 +146,17 @@ PluginInstance::PluginInstance(World& world, const std::string& uri, InstanceOpt
     }
 }
 
-PluginInstance::~PluginInstance() {
-    client_.deactivate();
+Instance::~Instance() {
     worker_.stop();
-    // The process thread is gone: the last responses go to the plugin here, so that what they
-    // carry (a plugin's new buffers) is its own to free at cleanup.
+    // The process thread is gone (the backend stopped it): the last responses go to the plugin
+    // here, so that what they carry (a plugin's new buffers) is its own to free at cleanup.
     worker_.deliver();
     if (plugin_active_)
         lilv_instance_deactivate(instance_.get());
     log_.flush();
 }
 
-void PluginInstance::connect_buffers() {
+void Instance::connect_buffers() {
     for (const PortInfo& port : ports_) {
         void* buffer = nullptr;
         if (port.kind == PortKind::control)
@@ -186,83 +173,58 @@ void PluginInstance::connect_buffers() {
     }
 }
 
-void PluginInstance::register_jack_ports() {
+void Instance::silence_outputs(std::uint32_t frames, bool all_notes_off, PortIo& io) noexcept {
+    MidiCounts counts;
     for (const PortInfo& port : ports_) {
-        if (port.kind == PortKind::audio || port.kind == PortKind::cv)
-            jack_ports_[port.index] = port.is_input() ? client_.register_audio_input(port.symbol)
-                                                      : client_.register_audio_output(port.symbol);
-        else if (port.kind == PortKind::atom && port.midi)
-            jack_ports_[port.index] = port.is_input() ? client_.register_midi_input(port.symbol)
-                                                      : client_.register_midi_output(port.symbol);
-    }
-}
-
-void PluginInstance::silence_outputs(jack_nframes_t frames, bool all_notes_off) noexcept {
-    for (const PortInfo& port : ports_) {
-        const std::optional<jack::Port>& jack_port = jack_ports_[port.index];
-        if (!jack_port || !port.is_output())
+        if (!port.is_output())
             continue;
-        void* buffer = jack_port->buffer(frames);
-        if (buffer == nullptr)
-            continue;
-        if (port.kind != PortKind::atom) {
-            std::memset(buffer, 0, sizeof(float) * frames);
-            continue;
-        }
-        jack_midi_clear_buffer(buffer);
-        if (!all_notes_off || !port.midi)
-            continue;
-        for (std::uint8_t channel = 0; channel < 16; ++channel) {
-            const std::uint8_t message[3] = {static_cast<std::uint8_t>(0xB0 | channel), 123, 0};
-            jack_midi_event_write(buffer, 0, message, sizeof message);
+        if (port.kind == PortKind::audio || port.kind == PortKind::cv) {
+            if (float* buffer = io.audio(port.index, frames))
+                std::fill_n(buffer, frames, 0.0f);
+        } else if (port.kind == PortKind::atom) {
+            LV2_Atom_Sequence* out = sequence(port.index);
+            clear_input_sequence(out, atom_urids_); // an empty sequence
+            if (all_notes_off && port.midi)
+                for (std::uint8_t channel = 0; channel < 16; ++channel) {
+                    const std::uint8_t message[3] = {static_cast<std::uint8_t>(0xB0 | channel), 123,
+                                                     0};
+                    append_midi(out, atom_capacity_[port.index], 0, message, sizeof message,
+                                atom_urids_);
+                }
+            io.atom_out(port.index, out, atom_capacity_[port.index], frames, counts);
         }
     }
+    if (counts.dropped != 0)
+        midi_dropped_.fetch_add(counts.dropped, std::memory_order_relaxed);
 }
 
-void PluginInstance::skip_period(jack_nframes_t frames) noexcept {
-    clock_known_ = false; // the plugin misses this period: tell it where the clock is next
-    silence_outputs(frames, false);
-    skipped_.fetch_add(1, std::memory_order_relaxed);
-}
-
-void PluginInstance::bypass_period(jack_nframes_t frames) noexcept {
-    clock_known_ = false; // the plugin misses this period: tell it where the clock is next
-    while (const std::optional<ControlChange> change = controls_.try_pop())
-        control_values_[change->index] = change->value;
-    // All Notes Off in the first bypassed period only.
-    silence_outputs(frames, !bypassing_);
-    bypassing_ = true;
-}
-
-void PluginInstance::process(jack_nframes_t frames) noexcept {
+void Instance::process(std::uint32_t frames, std::int64_t clock, PortIo& io) noexcept {
     in_process_.store(true, std::memory_order_seq_cst);
     if (pause_requests_.load(std::memory_order_seq_cst) > 0 ||
         frames != block_length_.load(std::memory_order_acquire)) {
-        skip_period(frames);
+        clock_known_ = false; // the plugin misses this period: tell it where the clock is next
+        silence_outputs(frames, false, io);
+        skipped_.fetch_add(1, std::memory_order_relaxed);
         in_process_.store(false, std::memory_order_seq_cst);
         return;
     }
     if (bypass_.load(std::memory_order_acquire)) {
-        bypass_period(frames);
+        clock_known_ = false;
+        while (const std::optional<ControlChange> change = controls_.try_pop())
+            control_values_[change->index] = change->value;
+        // All Notes Off in the first bypassed period only.
+        silence_outputs(frames, !bypassing_, io);
+        bypassing_ = true;
         in_process_.store(false, std::memory_order_seq_cst);
         return;
     }
     bypassing_ = false;
     const PluginLog::AudioThreadScope audio_thread;
-    // The host's clock is JACK's frame time, which the MIDI of every client is stamped in,
-    // counted in 64 bits. When it is not where the plugin's last period left it (the first
-    // period, cycles the driver skipped, periods this plugin missed), the plugin is told where
-    // it is: a time:Position on each input that takes one.
-    const jack_nframes_t period_start = jack_last_frame_time(client_.handle());
-    if (clock_started_)
-        clock_ += static_cast<std::int32_t>(period_start - last_period_start_);
-    else
-        clock_ = period_start;
-    const bool clock_moved =
-        !clock_started_ || !clock_known_ || period_start != last_period_start_ + last_frames_;
-    clock_started_ = clock_known_ = true;
-    last_period_start_ = period_start;
-    last_frames_ = frames;
+    // When the clock is not where the plugin's last period left it, the plugin is told where it
+    // is: a time:Position on each input that takes one.
+    const bool clock_moved = !clock_known_ || clock != next_clock_;
+    clock_known_ = true;
+    next_clock_ = clock + frames;
     LilvInstance* instance = instance_.get();
 
     while (const std::optional<ControlChange> change = controls_.try_pop())
@@ -270,11 +232,10 @@ void PluginInstance::process(jack_nframes_t frames) noexcept {
 
     MidiCounts counts;
     for (const PortInfo& port : ports_) {
-        const std::optional<jack::Port>& jack_port = jack_ports_[port.index];
         switch (port.kind) {
         case PortKind::audio:
         case PortKind::cv:
-            lilv_instance_connect_port(instance, port.index, jack_port->buffer(frames));
+            lilv_instance_connect_port(instance, port.index, io.audio(port.index, frames));
             break;
         case PortKind::atom:
             if (port.is_output())
@@ -283,11 +244,9 @@ void PluginInstance::process(jack_nframes_t frames) noexcept {
             else {
                 clear_input_sequence(sequence(port.index), atom_urids_);
                 if (clock_moved && port.time_position)
-                    append_position(sequence(port.index), atom_capacity_[port.index], clock_,
+                    append_position(sequence(port.index), atom_capacity_[port.index], clock,
                                     atom_urids_);
-                if (jack_port)
-                    jack_to_sequence(jack_port->buffer(frames), sequence(port.index),
-                                     atom_capacity_[port.index], atom_urids_, counts);
+                io.midi_in(port.index, sequence(port.index), atom_capacity_[port.index], counts);
             }
             break;
         default:
@@ -301,18 +260,11 @@ void PluginInstance::process(jack_nframes_t frames) noexcept {
     for (const PortInfo& port : ports_) {
         if (!port.is_output())
             continue;
-        if (port.kind == PortKind::control) {
+        if (port.kind == PortKind::control)
             published_[port.index].store(control_values_[port.index], std::memory_order_relaxed);
-        } else if (port.kind == PortKind::atom) {
-            const std::optional<jack::Port>& jack_port = jack_ports_[port.index];
-            if (!jack_port) {
-                continue;
-            }
-            void* buffer = jack_port->buffer(frames);
-            jack_midi_clear_buffer(buffer);
-            sequence_to_jack(sequence(port.index), atom_capacity_[port.index], buffer, frames,
-                             atom_urids_, counts);
-        }
+        else if (port.kind == PortKind::atom)
+            io.atom_out(port.index, sequence(port.index), atom_capacity_[port.index], frames,
+                        counts);
     }
     if (counts.dropped != 0)
         midi_dropped_.fetch_add(counts.dropped, std::memory_order_relaxed);
@@ -322,16 +274,7 @@ void PluginInstance::process(jack_nframes_t frames) noexcept {
     in_process_.store(false, std::memory_order_seq_cst);
 }
 
-int PluginInstance::on_buffer_size(jack_nframes_t frames, void* self) noexcept {
-    try {
-        static_cast<PluginInstance*>(self)->change_block_length(frames);
-    } catch (...) {
-        // Periods of the new length are skipped (and counted) until a change succeeds.
-    }
-    return 0;
-}
-
-void PluginInstance::change_block_length(jack_nframes_t frames) {
+void Instance::set_block_length(std::uint32_t frames) {
     if (frames == block_length_.load(std::memory_order_acquire) || frames == 0)
         return;
     const std::lock_guard instance_lock(instance_mutex_);
@@ -349,29 +292,22 @@ void PluginInstance::change_block_length(jack_nframes_t frames) {
     block_length_.store(frames, std::memory_order_release);
 }
 
-std::uint32_t PluginInstance::index_of(const std::string& symbol) const {
+std::uint32_t Instance::index_of(const std::string& symbol) const {
     for (const PortInfo& port : ports_)
         if (port.symbol == symbol)
             return port.index;
     throw HostError("LV2 plugin '" + name_ + "' <" + uri_ + "> has no port '" + symbol + "'");
 }
 
-const PortInfo& PluginInstance::port(const std::string& symbol) const {
+const PortInfo& Instance::port(const std::string& symbol) const {
     return ports_[index_of(symbol)];
 }
 
-std::string PluginInstance::jack_port_name(const std::string& symbol) const {
-    const std::optional<jack::Port>& jack_port = jack_ports_[index_of(symbol)];
-    if (!jack_port)
-        throw HostError("port '" + symbol + "' of '" + name_ + "' has no JACK port");
-    return jack_port->name();
-}
-
-void PluginInstance::set_control(const std::string& symbol, float value) {
+void Instance::set_control(const std::string& symbol, float value) {
     set_control(index_of(symbol), value);
 }
 
-void PluginInstance::set_control(std::uint32_t index, float value) {
+void Instance::set_control(std::uint32_t index, float value) {
     if (index >= ports_.size() || ports_[index].kind != PortKind::control ||
         !ports_[index].is_input())
         throw HostError("LV2 plugin '" + name_ + "': port " + std::to_string(index) +
@@ -381,15 +317,15 @@ void PluginInstance::set_control(std::uint32_t index, float value) {
     if (!controls_.try_push({index, value}))
         throw HostError("LV2 plugin '" + name_ + "': the control queue is full (" +
                         std::to_string(controls_.capacity()) +
-                        " changes not taken by the audio thread: is JACK running?)");
+                        " changes not taken by the process thread: is JACK running?)");
     published_[index].store(value, std::memory_order_relaxed);
 }
 
-float PluginInstance::control(const std::string& symbol) const {
+float Instance::control(const std::string& symbol) const {
     return control(index_of(symbol));
 }
 
-float PluginInstance::control(std::uint32_t index) const {
+float Instance::control(std::uint32_t index) const {
     if (index >= ports_.size() || ports_[index].kind != PortKind::control)
         throw HostError("LV2 plugin '" + name_ + "': port " + std::to_string(index) +
                         " is not a control port");

@@ -1,6 +1,6 @@
-// PluginInstance's state and presets, through lilv.
+// Instance's state and presets, through lilv.
 #include "host/host_error.hpp"
-#include "host/plugin_instance.hpp"
+#include "host/instance.hpp"
 
 #include <algorithm>
 #include <cstdint>
@@ -19,11 +19,12 @@ using StatePtr = std::unique_ptr<LilvState, StateDeleter>;
 
 } // namespace
 
-const void* PluginInstance::get_port_value(const char* symbol, void* self, std::uint32_t* size,
-                                           std::uint32_t* type) {
-    auto& instance = *static_cast<PluginInstance*>(self);
+const void* Instance::get_port_value(const char* symbol, void* self, std::uint32_t* size,
+                                     std::uint32_t* type) {
+    auto& instance = *static_cast<Instance*>(self);
     for (const PortInfo& port : instance.ports_) {
-        if (port.kind == PortKind::control && port.is_input() && port.symbol == symbol) {
+        if (port.kind == PortKind::control && port.is_input() && !port.free_wheeling &&
+            port.symbol == symbol) {
             *size = sizeof(float);
             *type = instance.atom_float_;
             return &instance.saved_values_[port.index];
@@ -34,9 +35,12 @@ const void* PluginInstance::get_port_value(const char* symbol, void* self, std::
     return nullptr;
 }
 
-void PluginInstance::set_port_value(const char* symbol, void* self, const void* value,
-                                    std::uint32_t size, std::uint32_t type) {
-    auto& instance = *static_cast<PluginInstance*>(self);
+void Instance::set_port_value(const char* symbol, void* self, const void* value, std::uint32_t size,
+                              std::uint32_t type) {
+    auto& instance = *static_cast<Instance*>(self);
+    for (const PortInfo& port : instance.ports_)
+        if (port.free_wheeling && port.symbol == symbol)
+            return; // the host's to set, not a state's
     try {
         UridMap& urids = instance.world_.urids();
         float number = 0.0f;
@@ -70,14 +74,14 @@ void PluginInstance::set_port_value(const char* symbol, void* self, const void* 
     }
 }
 
-std::string PluginInstance::save_state(const std::string& uri) const {
+std::string Instance::save_state(const std::string& uri) const {
     for (const PortInfo& port : ports_)
         if (port.kind == PortKind::control)
             saved_values_[port.index] = published_[port.index].load(std::memory_order_relaxed);
     UridMap& urids = world_.urids();
     const StatePtr state(lilv_state_new_from_instance(
         plugin_, instance_.get(), urids.map_feature(), nullptr, nullptr, nullptr, nullptr,
-        &PluginInstance::get_port_value, const_cast<PluginInstance*>(this),
+        &Instance::get_port_value, const_cast<Instance*>(this),
         LV2_STATE_IS_POD | LV2_STATE_IS_PORTABLE, features_->for_state()));
     if (!state)
         throw StateError("cannot save the state of LV2 plugin '" + name_ + "' <" + uri_ + ">");
@@ -91,7 +95,7 @@ std::string PluginInstance::save_state(const std::string& uri) const {
     return turtle;
 }
 
-void PluginInstance::restore_state(const std::string& turtle) {
+void Instance::restore_state(const std::string& turtle) {
     const StatePtr state(
         lilv_state_new_from_string(world_.lilv(), world_.urids().map_feature(), turtle.c_str()));
     if (!state)
@@ -100,7 +104,7 @@ void PluginInstance::restore_state(const std::string& turtle) {
     restore(state.get());
 }
 
-void PluginInstance::restore(const LilvState* state) {
+void Instance::restore(const LilvState* state) {
     const std::string for_plugin = node_text(lilv_state_get_plugin_uri(state));
     if (for_plugin != uri_)
         throw StateError("cannot restore a state of <" + for_plugin + "> onto LV2 plugin '" +
@@ -114,7 +118,7 @@ void PluginInstance::restore(const LilvState* state) {
         if (!thread_safe_restore_)
             pause.emplace(*this);
         const std::lock_guard work_lock(worker_.work_mutex());
-        lilv_state_restore(state, instance_.get(), &PluginInstance::set_port_value, this, 0,
+        lilv_state_restore(state, instance_.get(), &Instance::set_port_value, this, 0,
                            features_->for_state());
     }
     if (!restore_problem_.empty())
@@ -154,7 +158,7 @@ const void* retrieve_one(LV2_State_Handle handle, std::uint32_t key, std::size_t
 
 } // namespace
 
-std::optional<std::string> PluginInstance::state_string(const std::string& property_uri) const {
+std::optional<std::string> Instance::state_string(const std::string& property_uri) const {
     const auto* state = static_cast<const LV2_State_Interface*>(
         lilv_instance_get_extension_data(instance_.get(), LV2_STATE__interface));
     if (state == nullptr || state->save == nullptr)
@@ -166,8 +170,7 @@ std::optional<std::string> PluginInstance::state_string(const std::string& prope
     return wanted.value;
 }
 
-void PluginInstance::restore_state_string(const std::string& property_uri,
-                                          const std::string& value) {
+void Instance::restore_state_string(const std::string& property_uri, const std::string& value) {
     const auto* state = static_cast<const LV2_State_Interface*>(
         lilv_instance_get_extension_data(instance_.get(), LV2_STATE__interface));
     if (state == nullptr || state->restore == nullptr)
@@ -190,7 +193,7 @@ void PluginInstance::restore_state_string(const std::string& property_uri,
                          std::to_string(static_cast<int>(status)) + ")");
 }
 
-std::vector<PresetInfo> PluginInstance::presets() const {
+std::vector<PresetInfo> Instance::presets() const {
     const Nodes& nodes = world_.nodes();
     std::vector<PresetInfo> found;
     LilvNodes* presets = lilv_plugin_get_related(plugin_, nodes.pset_preset);
@@ -216,7 +219,7 @@ std::vector<PresetInfo> PluginInstance::presets() const {
     return found;
 }
 
-void PluginInstance::load_preset(const std::string& uri) {
+void Instance::load_preset(const std::string& uri) {
     LilvNode* preset = lilv_new_uri(world_.lilv(), uri.c_str());
     lilv_world_load_resource(world_.lilv(), preset);
     const StatePtr state(
