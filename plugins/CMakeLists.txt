@@ -92,6 +92,14 @@ function(duet_add_lv2_bundle)
     install(FILES ${installed_ttl} DESTINATION "${DUET_LV2_INSTALL_DIR}/${bundle_NAME}.lv2")
 endfunction()
 
+# duet_plugin_vocabulary: what a host needs to talk to the plugins, and nothing of their code: each
+# plugin's URIs, port symbols and values (<name>.lv2/<name>_uris.hpp), port indices (ports.hpp)
+# and message readers (meter.lv2/bar_message_reader.hpp), included as "<name>.lv2/<file>".
+# Interface only; app/ and ui/ use it rather than the plugins' folders.
+add_library(duet_plugin_vocabulary INTERFACE)
+target_include_directories(duet_plugin_vocabulary INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(duet_plugin_vocabulary INTERFACE PkgConfig::LV2)
+
 add_subdirectory(accompanist.lv2)
 add_subdirectory(meter.lv2)
 add_subdirectory(robot.lv2)

@@ -8,7 +8,7 @@ list(REMOVE_ITEM cli_sources "${CMAKE_CURRENT_SOURCE_DIR}/train_command.cpp"
 add_library(duet_cli_shell OBJECT main.cpp args.cpp)
 target_link_libraries(duet_cli_shell PRIVATE duet_warnings)
 add_executable(duet-cli ${cli_sources} $<TARGET_OBJECTS:duet_cli_shell>)
-target_link_libraries(duet-cli PRIVATE duet_core duet_synth duet_warnings)
+target_link_libraries(duet-cli PRIVATE duet_core duet_synth duet_engine duet_warnings)
 target_link_libraries(duet-cli PRIVATE duet_paths)
 target_link_libraries(duet-cli PRIVATE nlohmann_json::nlohmann_json)
 set_target_properties(duet-cli PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin")

@@ -5,6 +5,9 @@
 #include "args.hpp"
 #include "audio/wav_file.hpp"
 #include "command.hpp"
+#include "engine/demo.hpp"
+#include "engine/offline_rehearsal.hpp"
+#include "engine/take.hpp"
 #include "metrics/analysis.hpp"
 #include "midi/midi_file.hpp"
 #include "model/lstm_chord_model.hpp"
@@ -16,6 +19,7 @@
 #include "synth/soundfont.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -31,7 +35,30 @@ namespace duet::cli {
 
 namespace {
 
-constexpr const char* kUsage = R"(usage: duet-cli render MELODY -o OUT [options]
+constexpr const char* kUsage = R"(usage: duet-cli render --session SESSION [MELODY] -o DIR [options]
+       duet-cli render --demo [MELODY] -o DIR [options]
+       duet-cli render MELODY -o OUT [options]
+
+With --session: plays the session (a file the window or `duet --save-session` wrote: its plugins,
+their settings and state, its connections, its player) through the same LV2 plugins the live
+rehearsal runs, hosted offline: period by period on a simulated clock, faster than real time, the
+robot's arm simulated on that clock. MELODY, when given, replaces the session's melody. Writes the
+take as a live rehearsal does: DIR/take.mid (melody and what the human hears: the chords, or the
+arm's keys), DIR/take.json (strokes, the analysis, the meter's readings and per-bar messages) and
+DIR/take.wav (the session's synth soundfont).
+
+--demo plays the demo session (`duet --demo`'s) the same way.
+
+session options:
+  --session FILE          the session to play
+  --demo                  the demo session instead
+  -o, --output DIR        the take's folder (required)
+  --period FRAMES         frames a period (default 256)
+  --sample-rate HZ        (default 48000)
+  --tail S                s run on after the melody's last note (default 4)
+  --no-wav                write MIDI and JSON only
+
+Without --session:
 
 Accompanies MELODY (a Standard MIDI File, or a Duet score text .txt) with the same engine the live
 plugin runs, fed from a simulated clock period by period, and writes OUT.mid (melody and
@@ -171,6 +198,59 @@ std::vector<Struck> struck_chords(const std::vector<midi::Note>& chords) {
     return out;
 }
 
+int render_session(const Args& args) {
+    const auto output = args.value("-o") ? args.value("-o") : args.value("--output");
+    if (!output)
+        throw UsageError("render needs -o DIR\n\n" + std::string(kUsage));
+    if (args.positional().size() > 1)
+        throw UsageError("render --session takes at most one melody file\n\n" +
+                         std::string(kUsage));
+    engine::Session session;
+    engine::OfflineOptions options;
+    if (args.has("--demo")) {
+        session = engine::demo_session(engine::default_demo_melody());
+    } else {
+        const std::filesystem::path session_file = *args.value("--session");
+        session = engine::Session::load(session_file);
+        options.base_dir = session_file.parent_path();
+    }
+    if (!args.positional().empty()) {
+        session.player.enabled = true;
+        session.player.melody = std::filesystem::absolute(args.positional().front()).string();
+    }
+    options.sample_rate = args.number_or("--sample-rate", 48000, 8000, 192000);
+    options.block_length = static_cast<std::uint32_t>(args.number_or("--period", 256, 16, 8192));
+    options.say = [](const std::string& line) { std::printf("%s\n", line.c_str()); };
+    const double tail = args.number_or("--tail", 4.0, 0.0, 60.0);
+
+    const auto began = std::chrono::steady_clock::now();
+    engine::OfflineRehearsal rehearsal(session, options);
+    engine::RecordedTake take = rehearsal.play(tail);
+    const double took =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+    if (args.has("--no-wav"))
+        take.soundfont.clear();
+    const double played = static_cast<double>(rehearsal.graph().clock()) / options.sample_rate;
+    std::printf("played %.1f s in %.2f s (%.0f times real time), %zu melody notes, %zu partner "
+                "notes\n",
+                played, took, played / std::max(took, 1e-9), take.melody.size(),
+                take.chords.size());
+    int measured = 0;
+    double sum = 0.0;
+    for (const auto& bar : take.meter_bars)
+        if (bar.time_gap) {
+            ++measured;
+            sum += std::abs(*bar.time_gap);
+        }
+    if (measured > 0)
+        std::printf("meter: %d bars measured, mean |TG| %.1f ms\n", measured,
+                    1000.0 * sum / measured);
+    const engine::TakeFiles files = engine::write_take(take, *output);
+    std::printf("wrote %s, %s%s%s\n", files.midi.string().c_str(), files.json.string().c_str(),
+                files.wav.empty() ? "" : ", ", files.wav.string().c_str());
+    return 0;
+}
+
 int render(std::span<char* const> argv) {
     const Args args(argv,
                     {"-o",
@@ -196,12 +276,16 @@ int render(std::span<char* const> argv) {
                      "--accelerate-at",
                      "--accelerate-by",
                      "--jitter",
-                     "--seed"},
-                    {"--no-wav", "--anticipate", "--cue-track", "--help", "-h"});
+                     "--seed",
+                     "--session",
+                     "--tail"},
+                    {"--no-wav", "--anticipate", "--cue-track", "--demo", "--help", "-h"});
     if (args.has("--help") || args.has("-h")) {
         std::fputs(kUsage, stdout);
         return 0;
     }
+    if (args.has("--session") || args.has("--demo"))
+        return render_session(args);
     if (args.positional().size() != 1)
         throw UsageError("render takes one melody file\n\n" + std::string(kUsage));
     const auto output = args.value("-o") ? args.value("-o") : args.value("--output");

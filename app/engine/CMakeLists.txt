@@ -9,11 +9,12 @@ target_include_directories(duet_session PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/..")
 target_link_libraries(duet_session PRIVATE nlohmann_json::nlohmann_json duet_warnings)
 
 add_library(duet_engine STATIC server.cpp synth_client.cpp rehearsal.cpp arm_link.cpp take.cpp
-            demo.cpp supervisor.cpp transport.cpp)
+            demo.cpp supervisor.cpp transport.cpp performance.cpp session_plugins.cpp
+            offline_rehearsal.cpp)
 duet_unity_build(duet_engine)
-target_include_directories(duet_engine PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/.."
-                           PRIVATE "${PROJECT_SOURCE_DIR}/plugins")
+target_include_directories(duet_engine PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/..")
 target_link_libraries(duet_engine PUBLIC duet_session duet_host duet_synth duet_jack duet_core
+                      duet_plugin_vocabulary
                       PRIVATE nlohmann_json::nlohmann_json duet_warnings)
 target_link_libraries(duet_engine PRIVATE duet_paths)
 

@@ -2,6 +2,7 @@
 
 #include "accompanist.lv2/accompanist_uris.hpp"
 #include "engine/rehearsal.hpp"
+#include "engine/session_plugins.hpp"
 #include "jack/jack_error.hpp"
 #include "meter.lv2/meter_uris.hpp"
 #include "midi/cue_lead.hpp"
@@ -30,13 +31,10 @@ std::string_view name(PartnerSource source) noexcept {
     return "nothing";
 }
 
-ArmLinkState ArmLink::derive() const {
+ArmLinkState derive_arm_link(const ArmView& view) {
     ArmLinkState s;
-    host::JackInstance* accompanist = rehearsal_.accompanist();
-    host::JackInstance* arm = rehearsal_.robot();
-    if (accompanist && arm && !arm->bypassed() &&
-        rehearsal_.graph().connected(accompanist->jack_port_name(acc::symbols::cue_out),
-                                     arm->jack_port_name(rob::symbols::cue_in))) {
+    const host::Instance* arm = view.arm;
+    if (view.accompanist && arm && !arm->bypassed() && view.cues_reach_arm) {
         s.arm_active = true;
         s.mode = robot_mode_name(arm->control(rob::symbols::mode));
         const float required = arm->control(rob::symbols::lead);
@@ -48,19 +46,37 @@ ArmLinkState ArmLink::derive() const {
     }
     if (!s.arm_active) {
         s.partner = PartnerSource::chords;
-        if (accompanist)
-            s.partner_port = accompanist->jack_port_name(acc::symbols::chords_out);
+        if (view.accompanist)
+            s.partner_port = port_name(view.accompanist_client, acc::symbols::chords_out);
     } else if (s.mode == "robot") {
-        s.partner_port = rehearsal_.piano_port();
+        s.partner_port = view.piano_port;
         s.partner = s.partner_port.empty() ? PartnerSource::none : PartnerSource::piano;
     } else {
         s.partner = PartnerSource::arm_keys;
-        s.partner_port = arm->jack_port_name(rob::symbols::keys_out);
+        s.partner_port = port_name(view.arm_client, rob::symbols::keys_out);
     }
     // A real arm's piano sounds by itself; otherwise the synth sounds the partner.
     if (s.partner == PartnerSource::chords || s.partner == PartnerSource::arm_keys)
         s.synth_port = s.partner_port;
     return s;
+}
+
+ArmLinkState ArmLink::derive() const {
+    ArmView view;
+    if (const host::JackInstance* accompanist = rehearsal_.accompanist()) {
+        view.accompanist = accompanist;
+        view.accompanist_client = accompanist->client_name();
+    }
+    if (const host::JackInstance* arm = rehearsal_.robot()) {
+        view.arm = arm;
+        view.arm_client = arm->client_name();
+    }
+    view.cues_reach_arm =
+        view.accompanist && view.arm &&
+        rehearsal_.graph().connected(port_name(view.accompanist_client, acc::symbols::cue_out),
+                                     port_name(view.arm_client, rob::symbols::cue_in));
+    view.piano_port = rehearsal_.piano_port();
+    return derive_arm_link(view);
 }
 
 void ArmLink::feed(const std::string& destination, const std::string& wanted,

@@ -7,6 +7,9 @@
 namespace duet::jack {
 class Client;
 }
+namespace duet::host {
+class Instance;
+}
 
 namespace duet::engine {
 
@@ -36,6 +39,19 @@ struct ArmLinkState {
 
     friend bool operator==(const ArmLinkState&, const ArmLinkState&) = default;
 };
+
+/// What the arm's side of a patch is derived from, whichever backend runs it (JACK, offline).
+struct ArmView {
+    const host::Instance* accompanist = nullptr; ///< the session's first accompanist, or null
+    std::string accompanist_client;              ///< its client's name
+    const host::Instance* arm = nullptr;         ///< the session's first robot, or null
+    std::string arm_client;
+    bool cues_reach_arm = false; ///< the accompanist's cue_out feeds the arm's cue_in
+    std::string piano_port;      ///< the session's robot.piano_port
+};
+
+/// The state the patch must be in for `view` (ArmLink's rules).
+ArmLinkState derive_arm_link(const ArmView& view);
 
 /// Keeps a rehearsal's patch true to its arm: one lead for the whole patch, set once, and one
 /// partner heard and measured, never doubled (DESIGN: the lead; what the human hears).

@@ -1,12 +1,11 @@
 #include "engine/rehearsal.hpp"
 
 #include "accompanist.lv2/accompanist_uris.hpp"
-#include "accompany/humanize.hpp"
 #include "accompany/offline.hpp"
+#include "engine/session_plugins.hpp"
 #include "meter.lv2/meter_uris.hpp"
 #include "paths/paths.hpp"
 #include "robot.lv2/robot_uris.hpp"
-#include "score/melody_file.hpp"
 #include "synth/soundfont.hpp"
 
 #include <algorithm>
@@ -47,43 +46,8 @@ std::string client_of(const std::string& port) {
 Rehearsal::Rehearsal(const Session& session, RehearsalOptions options)
     : session_(session), options_(std::move(options)) {
     // What can fail without JACK is checked first: the melody and the soundfont.
-    if (session_.player.enabled) {
-        melody_path_ = resolve(session_.player.melody);
-        const score::Melody melody = score::load_melody(melody_path_);
-        melody_bpm_ = melody.bpm;
-        beats_per_bar_ = melody.beats_per_bar;
-        std::vector<midi::Note> notes = melody.notes;
-        const double first = notes.front().on;
-        for (auto& n : notes) {
-            n.on -= first;
-            n.off -= first;
-            n.channel = 0;
-        }
-        accompany::HumanizeOptions human;
-        human.bpm = melody_bpm_;
-        human.beats_per_bar = beats_per_bar_;
-        human.drift = session_.player.drift;
-        human.drift_period_bars = session_.player.drift_period_bars;
-        human.jitter = session_.player.jitter;
-        human.seed = session_.player.seed;
-        performance_ = accompany::humanize(notes, human);
-        // Jitter may move the first onset before 0: the player's offsets start at 0.
-        double earliest = 0.0;
-        for (const auto& n : performance_)
-            earliest = std::min(earliest, n.on);
-        for (auto& n : performance_) {
-            n.on -= earliest;
-            n.off -= earliest;
-        }
-        // The melody's bars: up to the bar line at or after its last note-off (a release within
-        // a sixteenth note after a bar line belongs to the bar before), then a bar's rest.
-        double end = 0.0;
-        for (const auto& n : notes)
-            end = std::max(end, n.off);
-        const double bar = bar_seconds();
-        const double sixteenth = 1.0 / (4.0 * beats_per_bar_);
-        loop_period_ = (std::max(1.0, std::ceil(end / bar - sixteenth)) + 1.0) * bar;
-    }
+    if (session_.player.enabled)
+        played_ = perform(session_.player, resolve(session_.player.melody));
     std::filesystem::path soundfont;
     if (session_.synth.enabled) {
         if (!session_.synth.soundfont.empty()) {
@@ -144,39 +108,27 @@ void Rehearsal::open_plugins() {
         instance_options.server = server_name();
         instance_options.client_name = entry.name;
         auto instance = std::make_unique<host::JackInstance>(*world_, entry.uri, instance_options);
-        if (!entry.state.empty())
-            instance->restore_state(entry.state);
-        for (const auto& [symbol, value] : entry.controls) {
-            try {
-                instance->set_control(symbol, value);
-            } catch (const host::HostError& e) {
-                throw host::HostError("session: plugin '" + entry.name + "', control '" + symbol +
-                                      "': " + e.what());
-            }
-        }
-        instance->set_bypassed(entry.bypassed);
+        apply_entry(*instance, entry, session_.robot.mode);
         say("plugin: " + instance->client_name() + " (" + entry.uri + ")" +
             (entry.bypassed ? ", bypassed" : ""));
         plugins_.push_back(std::move(instance));
     }
-    if (host::JackInstance* arm = robot()) {
-        arm->set_control(rob::symbols::mode, robot_mode_value(session_.robot.mode));
+    if (robot())
         say("robot: " + session_.robot.mode + " mode");
-    }
 }
 
 void Rehearsal::open_player() {
     const double rate = observer_->sample_rate();
     std::vector<jack::MidiEvent> events;
-    for (const accompany::TimedMessage& m : accompany::to_messages(performance_, rate)) {
+    for (const accompany::TimedMessage& m : accompany::to_messages(played_.notes, rate)) {
         jack::MidiEvent e = m.message;
         e.frame = static_cast<std::uint32_t>(m.frame);
         events.push_back(e);
     }
     player_ = std::make_unique<jack::MidiPlayer>(std::move(events), session_.player.client_name,
                                                  server_name());
-    say("player: " + player_->client().name() + " plays " + melody_path_.string() + " (" +
-        std::to_string(performance_.size()) + " notes)");
+    say("player: " + player_->client().name() + " plays " + played_.melody_path.string() + " (" +
+        std::to_string(played_.notes.size()) + " notes)");
 }
 
 void Rehearsal::try_connect(const std::string& source, const std::string& destination) {
@@ -193,14 +145,13 @@ void Rehearsal::connect_all() {
     host::JackInstance* arm = robot();
     host::JackInstance* met_instance = meter();
     if (options_.default_connections) {
-        if (player_ && acc_instance)
-            try_connect(player_->port_name(),
-                        acc_instance->jack_port_name(acc::symbols::melody_in));
-        if (acc_instance && arm)
-            try_connect(acc_instance->jack_port_name(acc::symbols::cue_out),
-                        arm->jack_port_name(rob::symbols::cue_in));
-        if (met_instance && player_)
-            try_connect(player_->port_name(), met_instance->jack_port_name(met::symbols::human_in));
+        PatchClients parts;
+        parts.accompanist = acc_instance ? acc_instance->client_name() : "";
+        parts.robot = arm ? arm->client_name() : "";
+        parts.meter = met_instance ? met_instance->client_name() : "";
+        parts.player_port = player_ ? player_->port_name() : "";
+        for (const Connection& c : default_connections(parts))
+            try_connect(c.source, c.destination);
     }
     if (synth_ && session_.synth.connect_to_playback) {
         if (synth_->connect_to_playback() == 0)
@@ -257,7 +208,7 @@ Rehearsal::NextPlayback Rehearsal::next_playback() const {
     }
     const auto bar = static_cast<std::int64_t>(std::llround(bar_seconds() * rate));
     // Frame times wrap at 2^32: distances are taken from the previous start.
-    std::int64_t ahead = std::llround(loop_period_ * rate);
+    std::int64_t ahead = std::llround(played_.loop_period * rate);
     const auto elapsed = static_cast<std::int64_t>(static_cast<jack_nframes_t>(now - *previous));
     // A period of margin: the request must reach the process thread before its frame.
     const std::int64_t earliest =
@@ -282,14 +233,6 @@ jack_nframes_t Rehearsal::start_player(double delay) {
     const jack_nframes_t start = player_->client().frame_time() + ahead;
     player_->start_at(start);
     return start;
-}
-
-std::map<std::string, float> Rehearsal::outputs(const host::JackInstance& instance) {
-    std::map<std::string, float> values;
-    for (const host::PortInfo& port : instance.ports())
-        if (port.kind == host::PortKind::control && port.is_output())
-            values[port.symbol] = instance.control(port.index);
-    return values;
 }
 
 std::vector<jack::Client*> Rehearsal::clients() const {

@@ -1,8 +1,10 @@
 #pragma once
 
 #include "engine/arm_link.hpp"
+#include "engine/performance.hpp"
 #include "engine/server.hpp"
 #include "engine/session.hpp"
+#include "engine/session_plugins.hpp"
 #include "engine/synth_client.hpp"
 #include "host/jack_instance.hpp"
 #include "host/world.hpp"
@@ -81,13 +83,13 @@ public:
 
     /// The player's performance (the melody after drift and jitter), in seconds from the
     /// player's start frame, and the melody's written tempo and meter.
-    const std::vector<midi::Note>& performance() const { return performance_; }
-    double melody_bpm() const { return melody_bpm_; }
-    int beats_per_bar() const { return beats_per_bar_; }
+    const std::vector<midi::Note>& performance() const { return played_.notes; }
+    double melody_bpm() const { return played_.bpm; }
+    int beats_per_bar() const { return played_.beats_per_bar; }
     /// The melody's written bar, s.
-    double bar_seconds() const { return 60.0 / melody_bpm_ * beats_per_bar_; }
+    double bar_seconds() const { return played_.bar_seconds(); }
     /// Where the melody came from, as resolved.
-    const std::filesystem::path& melody_path() const { return melody_path_; }
+    const std::filesystem::path& melody_path() const { return played_.melody_path; }
 
     /// Starts the player `delay` seconds from now; returns the start frame. Throws
     /// std::logic_error without a player.
@@ -96,7 +98,7 @@ public:
     /// and a bar's rest at the written tempo. A loop's playbacks start on the bar lines of the
     /// written tempo, the grid the meter counts, whatever the player's drift: the rest takes up
     /// the difference, as a player counting the rest does.
-    double loop_period() const { return loop_period_; }
+    double loop_period() const { return played_.loop_period; }
     /// How long each of the session's clients (plugins, synth, player) took in its process
     /// callbacks, by client name.
     std::vector<std::pair<std::string, jack::ProcessTiming>> process_timings() const;
@@ -115,7 +117,9 @@ public:
 
     /// The output control values of `instance` by symbol (the meter's readings, the
     /// accompanist's bar and chord).
-    static std::map<std::string, float> outputs(const host::JackInstance& instance);
+    static std::map<std::string, float> outputs(const host::Instance& instance) {
+        return control_outputs(instance);
+    }
 
     /// The session as it is now: the plugins' input controls and state strings, the connections
     /// the server's graph has to or from the session's clients (sorted), and the settings the
@@ -177,11 +181,7 @@ private:
     std::vector<std::unique_ptr<host::JackInstance>> plugins_;
     std::unique_ptr<SynthClient> synth_;
     std::unique_ptr<jack::MidiPlayer> player_;
-    std::vector<midi::Note> performance_;
-    double melody_bpm_ = 90.0;
-    double loop_period_ = 0.0;
-    int beats_per_bar_ = 4;
-    std::filesystem::path melody_path_;
+    Performance played_; ///< the player's, when the session has one
     std::set<std::string> ignored_;
     std::vector<std::string> warnings_;
     ArmLink arm_link_{*this};

@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <stdexcept>
 
 namespace duet::engine {
@@ -27,7 +28,8 @@ host::JackInstance& accompanist_of(Rehearsal& rehearsal) {
     return *rehearsal.accompanist();
 }
 
-/// Events at absolute frames as notes in seconds from `start` (frames wrap at 2^32).
+} // namespace
+
 std::vector<midi::Note> notes_from(const std::vector<jack::MidiEvent>& events, jack_nframes_t start,
                                    double rate) {
     std::vector<accompany::TimedMessage> messages;
@@ -50,7 +52,6 @@ std::vector<midi::Note> notes_from(const std::vector<jack::MidiEvent>& events, j
     return notes;
 }
 
-/// Notes switched on and not (yet) off in `events`, by channel and key.
 std::size_t sounding_at_end(const std::vector<jack::MidiEvent>& events) {
     std::array<std::array<bool, 128>, 16> on{};
     for (const jack::MidiEvent& e : events) {
@@ -64,6 +65,8 @@ std::size_t sounding_at_end(const std::vector<jack::MidiEvent>& events) {
         count += static_cast<std::size_t>(std::count(channel.begin(), channel.end(), true));
     return count;
 }
+
+namespace {
 
 json metric(const metrics::Metric& m) {
     return m ? json(m.value()) : json(nullptr);
@@ -245,6 +248,21 @@ TakeFiles write_take(const RecordedTake& take, const std::filesystem::path& dir)
     json accompanist = json::object();
     for (const auto& [symbol, value] : take.accompanist)
         accompanist[symbol] = value;
+    const auto optional = [](const std::optional<double>& v) {
+        return v ? json(*v) : json(nullptr);
+    };
+    json meter_bars = json::array();
+    for (const auto& bar : take.meter_bars)
+        meter_bars.push_back({{"number", bar.number},
+                              {"sent", static_cast<double>(bar.frame) / take.sample_rate},
+                              {"line", optional(bar.line)},
+                              {"human_beat", optional(bar.human_beat)},
+                              {"partner_beat", optional(bar.partner_beat)},
+                              {"time_gap", optional(bar.time_gap)},
+                              {"human_progression", optional(bar.human_progression)},
+                              {"partner_progression", optional(bar.partner_progression)},
+                              {"phase_difference", optional(bar.phase_difference)},
+                              {"phase_locking", optional(bar.phase_locking)}});
 
     const json document = {
         {"source", take.melody_source},
@@ -258,6 +276,7 @@ TakeFiles write_take(const RecordedTake& take, const std::filesystem::path& dir)
         {"strokes", strokes},
         {"analysis", analysis},
         {"meter", meter},
+        {"meter_bars", meter_bars},
         {"accompanist_outputs", accompanist},
         {"note", "the accompanist's per-bar reports are not available from the plugin; bars, "
                  "strokes and gaps are measured from the recorded MIDI"}};

@@ -2,6 +2,7 @@
 
 #include "engine/rehearsal.hpp"
 #include "jack/midi_recorder.hpp"
+#include "meter.lv2/bar_message_reader.hpp"
 #include "midi/note.hpp"
 
 #include <filesystem>
@@ -32,6 +33,9 @@ struct RecordedTake {
     /// Notes of either voice the recorders saw start and never saw end (a note that starts and
     /// ends in one frame has ended).
     std::size_t still_sounding = 0;
+    /// The meter's per-bar messages (meter:Bar), the latest of each bar, in bar order; empty
+    /// when the host did not hear them.
+    std::vector<plugins::meter::BarMessage> meter_bars;
 };
 
 /// Records a take of a rehearsal: two MidiRecorders, opened as helper clients that capture()
@@ -87,11 +91,21 @@ private:
     std::vector<jack::MidiEvent> melody_events_, chord_events_;
 };
 
+/// MIDI events at absolute frames (wrapping at 2^32, as JACK's) as notes in seconds from frame
+/// `start`; a note still sounding at the end has off == on.
+std::vector<midi::Note> notes_from(const std::vector<midi::MidiEvent>& events, jack_nframes_t start,
+                                   double rate);
+/// Notes switched on and not (yet) off in `events`, by channel and key (a note that starts and
+/// ends in one frame has ended).
+std::size_t sounding_at_end(const std::vector<midi::MidiEvent>& events);
+
 /// Where write_take put the files.
 struct TakeFiles {
     std::filesystem::path midi; ///< take.mid: tracks "Melody" and "Accompaniment"
     std::filesystem::path json; ///< take.json: the notes' counts, the chord strokes, the analysis
-                                ///< of the recorded MIDI and the meter's readings
+                                ///< of the recorded MIDI, the meter's readings and its per-bar
+                                ///< messages (meter_bars, as the meter sent them; empty when the
+                                ///< host did not hear them)
     std::filesystem::path wav;  ///< take.wav: both tracks through the synth; empty when the take
                                 ///< has no soundfont
 };

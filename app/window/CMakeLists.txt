@@ -10,6 +10,6 @@ add_library(duet_window STATIC main_window.cpp nsm_link.cpp player_dialog.cpp
 duet_unity_build(duet_window)
 set_target_properties(duet_window PROPERTIES AUTOMOC ON)
 target_include_directories(duet_window PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/..")
-target_include_directories(duet_window PRIVATE "${PROJECT_SOURCE_DIR}/plugins")
+target_link_libraries(duet_window PRIVATE duet_plugin_vocabulary)
 target_link_libraries(duet_window PUBLIC duet_window_surfaces duet_engine duet_nsm Qt6::Widgets
                       PRIVATE duet_warnings)
