@@ -59,7 +59,7 @@ int run_supervised(const engine::Session& session, engine::RehearsalOptions opti
         const double elapsed = std::chrono::duration<double>(clock::now() - began).count();
         Rehearsal* r = supervisor.rehearsal();
         if (r)
-            r->follow_arm_and_say();
+            r->poll_and_say();
         const bool playing = r && r->player();
         if (seconds > 0.0 && elapsed >= seconds && !(loop && playing))
             break;

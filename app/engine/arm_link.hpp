@@ -71,7 +71,7 @@ ArmLinkState derive_arm_link(const ArmView& view);
 ///   synth's midi_in and the meter's partner_in are managed; every other connection is the
 ///   musician's.
 ///
-/// Polled by the rehearsal's thread (Rehearsal::follow_arm()); cheap when nothing changed.
+/// Polled by the rehearsal's thread (Rehearsal::poll()); cheap when nothing changed.
 class ArmLink {
 public:
     explicit ArmLink(Rehearsal& rehearsal) : rehearsal_(rehearsal) {}

@@ -125,7 +125,7 @@ PlayResult play_headless(Rehearsal& rehearsal, const PlayOptions& options,
             result.problem = "the JACK server went away: " + rehearsal.server_problem();
             return result;
         }
-        rehearsal.follow_arm_and_say();
+        rehearsal.poll_and_say();
         if (recorder)
             recorder->poll();
         const double elapsed = std::chrono::duration<double>(clock::now() - began).count();

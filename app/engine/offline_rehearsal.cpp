@@ -23,9 +23,9 @@ namespace rob = duet::plugins::robot;
 namespace {
 
 /// The MIDI messages of `events` as midi::MidiEvents at their frames.
-std::vector<midi::MidiEvent> midi_events(const std::vector<host::OfflineEvent>& events) {
+std::vector<midi::MidiEvent> midi_events(const std::vector<host::AtomEvent>& events) {
     std::vector<midi::MidiEvent> out;
-    for (const host::OfflineEvent& e : events) {
+    for (const host::AtomEvent& e : events) {
         if (e.body.empty() || e.body.size() > midi::MidiEvent::max_size)
             continue;
         midi::MidiEvent m;
@@ -86,7 +86,7 @@ OfflineRehearsal::OfflineRehearsal(const Session& session, OfflineOptions option
     // The player starts half a second on, as `duet` starts it.
     start_ = graph_->clock() + static_cast<std::int64_t>(std::llround(0.5 * options_.sample_rate));
     const LV2_URID midi = world_->urids().map(LV2_MIDI__MidiEvent);
-    std::vector<host::OfflineEvent> events;
+    std::vector<host::AtomEvent> events;
     for (const accompany::TimedMessage& m :
          accompany::to_messages(played_.notes, options_.sample_rate)) {
         const auto data = m.message.data();
@@ -220,7 +220,7 @@ RecordedTake OfflineRehearsal::play(double tail) {
         const met::BarMessageReader reader(
             [this](const char* uri) { return world_->urids().map(uri); });
         std::vector<met::BarMessage> messages;
-        for (const host::OfflineEvent& e :
+        for (const host::AtomEvent& e :
              graph_->recorded(port_name(graph_->client_of(*m), met::symbols::notify))) {
             std::string problem;
             if (auto message = reader.read(e.frame - start_, e.type, e.body.data(),

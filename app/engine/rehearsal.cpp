@@ -85,7 +85,7 @@ Rehearsal::Rehearsal(const Session& session, RehearsalOptions options)
                std::chrono::steady_clock::now() < until)
             std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }
-    follow_arm_and_say();
+    poll_and_say();
 }
 
 Rehearsal::~Rehearsal() = default;
@@ -115,6 +115,30 @@ void Rehearsal::open_plugins() {
     }
     if (robot())
         say("robot: " + session_.robot.mode + " mode");
+}
+
+void Rehearsal::take_messages() {
+    for (const auto& instance : plugins_) {
+        std::vector<host::PortAtomEvent> events = instance->drain_atom_outputs();
+        if (events.empty() || instance->uri() != met::uris::plugin)
+            continue;
+        if (!message_reader_)
+            message_reader_ = std::make_unique<met::BarMessageReader>(
+                [this](const char* uri) { return world_->urids().map(uri); });
+        for (const host::PortAtomEvent& e : events) {
+            std::string problem;
+            if (auto message =
+                    message_reader_->read(e.event.frame, e.event.type, e.event.body.data(),
+                                          static_cast<std::uint32_t>(e.event.body.size()), problem))
+                meter_messages_.push_back(*message);
+            else
+                say("meter: a message left out: " + problem);
+        }
+        if (meter_messages_.size() > kKeptMessages)
+            meter_messages_.erase(meter_messages_.begin(),
+                                  meter_messages_.end() -
+                                      static_cast<std::ptrdiff_t>(kKeptMessages));
+    }
 }
 
 void Rehearsal::open_player() {

@@ -10,6 +10,7 @@
 #include "host/world.hpp"
 #include "jack/client.hpp"
 #include "jack/midi_player.hpp"
+#include "meter.lv2/bar_message_reader.hpp"
 #include "midi/note.hpp"
 
 #include <filesystem>
@@ -53,7 +54,7 @@ struct RehearsalOptions {
 /// (the accompanist, robot and meter being the first plugins of those URIs). What feeds the
 /// synth and the meter's partner_in, and the accompanist's lead, follow the arm (ArmLink): the
 /// chords without an active arm, the arm's keys in simulation or emulator mode, the piano's MIDI
-/// out in robot mode; follow_arm() keeps them so as the session changes. A connection whose
+/// out in robot mode; poll() keeps them so as the session changes. A connection whose
 /// ports do not exist (a keyboard that is not plugged in) is reported through `say` and skipped;
 /// anything else that fails (a plugin that is not installed, a state that does not apply, a
 /// control the plugin does not have, no soundfont) throws, and then nothing is left open: no
@@ -140,14 +141,24 @@ public:
     bool server_alive() const;
     std::string server_problem() const;
 
-    /// Keeps the lead and the partner true to the arm (ArmLink::update); returns true when they
-    /// changed. The polling thread calls it (the window's timer, the headless loop).
-    bool follow_arm() { return arm_link_.update(); }
-    /// follow_arm(), saying the new state through the options' `say` when it changed.
-    void follow_arm_and_say() {
-        if (follow_arm())
+    /// What the polling thread (the window's timer, the headless loop) calls: takes the
+    /// plugins' messages (meter_messages()) and keeps the lead and the partner true to the arm
+    /// (ArmLink::update); returns true when those changed.
+    bool poll() {
+        take_messages();
+        return arm_link_.update();
+    }
+    /// poll(), saying the arm's new state through the options' `say` when it changed.
+    void poll_and_say() {
+        if (poll())
             say(arm_link_.describe());
     }
+    /// The meter's messages taken so far (the latest `kKeptMessages`), stamped on the host's
+    /// clock (JACK's frame time in 64 bits), in the order sent.
+    const std::vector<plugins::meter::BarMessage>& meter_messages() const {
+        return meter_messages_;
+    }
+    static constexpr std::size_t kKeptMessages = 100000;
     const ArmLink& arm_link() const { return arm_link_; }
     /// The real piano's MIDI output, measured as the partner in robot mode (the session's
     /// robot.piano_port); saved by capture().
@@ -164,6 +175,8 @@ public:
 
 private:
     void open_plugins();
+    /// Drains the plugins' atom outputs: the meter's into meter_messages_.
+    void take_messages();
     void open_player();
     void connect_all();
     void try_connect(const std::string& source, const std::string& destination);
@@ -182,6 +195,8 @@ private:
     std::unique_ptr<SynthClient> synth_;
     std::unique_ptr<jack::MidiPlayer> player_;
     Performance played_; ///< the player's, when the session has one
+    std::vector<plugins::meter::BarMessage> meter_messages_;
+    std::unique_ptr<plugins::meter::BarMessageReader> message_reader_;
     std::set<std::string> ignored_;
     std::vector<std::string> warnings_;
     ArmLink arm_link_{*this};

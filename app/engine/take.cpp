@@ -165,6 +165,7 @@ std::vector<std::pair<std::string, jack::ProcessTiming>> TakeRecorder::process_t
 }
 
 RecordedTake TakeRecorder::take(jack_nframes_t start) {
+    rehearsal_.poll(); // the plugins' latest messages
     RecordedTake take;
     take.sample_rate = melody_.client().sample_rate();
     notes(start, take.melody, take.chords);
@@ -189,6 +190,16 @@ RecordedTake TakeRecorder::take(jack_nframes_t start) {
     }
     if (const SynthClient* synth = rehearsal_.synth())
         take.soundfont = synth->soundfont();
+    // The meter's messages sent since the take began, with their times from its start.
+    std::vector<plugins::meter::BarMessage> messages;
+    for (plugins::meter::BarMessage m : rehearsal_.meter_messages()) {
+        const auto since = static_cast<std::int32_t>(static_cast<jack_nframes_t>(m.frame) - start);
+        if (since < 0)
+            continue;
+        m.frame = since;
+        messages.push_back(m);
+    }
+    take.meter_bars = plugins::meter::latest_per_bar(messages);
     take.events_lost =
         melody_.overflowed() + melody_.rejected() + chords_.overflowed() + chords_.rejected();
     return take;

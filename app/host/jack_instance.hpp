@@ -1,8 +1,11 @@
 #pragma once
 
+#include "host/atom_event.hpp"
+#include "host/byte_ring.hpp"
 #include "host/instance.hpp"
 #include "jack/client.hpp"
 
+#include <atomic>
 #include <optional>
 #include <string>
 #include <vector>
@@ -23,8 +26,9 @@ struct JackClientHolder {
 /// The JACK client is named after the plugin's doap:name ("Duet Accompanist"); each audio and CV
 /// port becomes a JACK audio port and each atom port that supports midi:MidiEvent a JACK MIDI
 /// port, named after the port's symbol ("Duet Accompanist:melody_in"). Control ports have no JACK
-/// port: set_control() and control() reach them. Other atom ports get an empty sequence (inputs)
-/// or a buffer whose contents are dropped (outputs).
+/// port: set_control() and control() reach them. Other atom inputs get an empty sequence; what
+/// the plugin writes on other atom outputs (the meter's notify) goes over a lock-free ring to the
+/// owner's thread, as jalv sends it to its UI: drain_atom_outputs().
 ///
 /// The process callback runs the instance once per period at JACK's buffer size, with JACK's
 /// frame time (counted in 64 bits) as the host's clock, and converts JACK MIDI into atom
@@ -50,7 +54,24 @@ public:
     /// HostError when that port has no JACK port (a control port, or a non-MIDI atom port).
     std::string jack_port_name(const std::string& symbol) const;
 
+    /// The events the plugin wrote on its atom outputs that have no JACK port, since the last
+    /// call, in order, stamped on the host's clock (JACK's frame time in 64 bits). Owner's
+    /// thread; one caller.
+    std::vector<PortAtomEvent> drain_atom_outputs();
+    /// Events lost because the ring was full (the owner did not drain it in time) or an event
+    /// was larger than the ring.
+    std::size_t atom_outputs_dropped() const {
+        return atom_dropped_.load(std::memory_order_relaxed);
+    }
+
 private:
+    /// An event's header in the ring, followed by its body.
+    struct RingHeader {
+        std::int64_t frame;
+        std::uint32_t port;
+        std::uint32_t type;
+    };
+
     void process(jack_nframes_t frames) noexcept override;
     float* audio(std::uint32_t index, std::uint32_t frames) noexcept override;
     void midi_in(std::uint32_t index, LV2_Atom_Sequence* sequence, std::uint32_t capacity,
@@ -60,7 +81,11 @@ private:
     static int on_buffer_size(jack_nframes_t frames, void* self) noexcept;
 
     std::vector<std::optional<jack::Port>> jack_ports_; ///< by port index
-    jack_nframes_t frames_ = 0;                         ///< the period's, process thread
+    ByteRing atom_ring_;                                ///< non-MIDI atom outputs, to the owner
+    std::vector<std::uint8_t> ring_scratch_;            ///< process thread: one event, packed
+    std::vector<std::uint8_t> drain_scratch_;           ///< owner's thread
+    std::atomic<std::size_t> atom_dropped_{0};
+    jack_nframes_t frames_ = 0; ///< the period's, process thread
     /// The process thread's: the host's clock, JACK's frame time counted in 64 bits.
     bool clock_started_ = false;
     std::int64_t clock_ = 0;

@@ -32,7 +32,7 @@ bool carries_midi(const PortInfo& port) {
 } // namespace
 
 struct OfflineGraph::Source {
-    std::vector<OfflineEvent> events;
+    std::vector<AtomEvent> events;
     std::size_t next = 0;
     std::vector<Message> period; ///< this period's
 };
@@ -48,10 +48,10 @@ struct OfflineGraph::Node final : PortIo {
 
     std::string client;
     std::unique_ptr<Instance> instance;
-    std::vector<std::vector<Message>> midi_out;        ///< by port index: this period's MIDI out
-    std::vector<std::vector<float>> audio_ports;       ///< by port index
-    std::vector<std::vector<Feed>> feeds;              ///< by input port index
-    std::vector<std::vector<OfflineEvent>*> recording; ///< by output port index, or null
+    std::vector<std::vector<Message>> midi_out;     ///< by port index: this period's MIDI out
+    std::vector<std::vector<float>> audio_ports;    ///< by port index
+    std::vector<std::vector<Feed>> feeds;           ///< by input port index
+    std::vector<std::vector<AtomEvent>*> recording; ///< by output port index, or null
     std::int64_t period_start = 0;
     std::vector<const Message*> merged; ///< midi_in's scratch
 
@@ -89,7 +89,7 @@ struct OfflineGraph::Node final : PortIo {
     void atom_out(std::uint32_t index, const LV2_Atom_Sequence* sequence, std::uint32_t capacity,
                   std::uint32_t frames, MidiCounts& counts) noexcept override {
         const AtomUrids& urids = instance->atom_urids();
-        std::vector<OfflineEvent>* record = recording[index];
+        std::vector<AtomEvent>* record = recording[index];
         if (carries_midi(instance->ports()[index])) {
             std::vector<Message>& out = midi_out[index];
             out.clear();
@@ -166,12 +166,11 @@ const std::string& OfflineGraph::client_of(const Instance& instance) const {
     throw HostError("LV2 plugin '" + instance.name() + "' is not in this offline graph");
 }
 
-void OfflineGraph::add_source(const std::string& port, std::vector<OfflineEvent> events) {
+void OfflineGraph::add_source(const std::string& port, std::vector<AtomEvent> events) {
     if (sources_.count(port) != 0 || has_port(port))
         throw HostError("the offline graph already has a port named '" + port + "'");
-    std::stable_sort(
-        events.begin(), events.end(),
-        [](const OfflineEvent& a, const OfflineEvent& b) { return a.frame < b.frame; });
+    std::stable_sort(events.begin(), events.end(),
+                     [](const AtomEvent& a, const AtomEvent& b) { return a.frame < b.frame; });
     auto source = std::make_unique<Source>();
     source->events = std::move(events);
     sources_.emplace(port, std::move(source));
@@ -287,7 +286,7 @@ void OfflineGraph::record(const std::string& port) {
     node.recording[index] = &recorded_[port];
 }
 
-const std::vector<OfflineEvent>& OfflineGraph::recorded(const std::string& port) const {
+const std::vector<AtomEvent>& OfflineGraph::recorded(const std::string& port) const {
     const auto found = recorded_.find(port);
     if (found == recorded_.end())
         throw HostError("'" + port + "' is not being recorded");
@@ -344,7 +343,7 @@ void OfflineGraph::run_period() {
     for (auto& [name, source] : sources_) {
         source->period.clear();
         while (source->next < source->events.size() && source->events[source->next].frame < end) {
-            const OfflineEvent& e = source->events[source->next++];
+            const AtomEvent& e = source->events[source->next++];
             const std::int64_t frame = std::max<std::int64_t>(e.frame - clock_, 0);
             source->period.push_back({static_cast<std::uint32_t>(frame), e.body});
         }

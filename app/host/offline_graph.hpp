@@ -1,5 +1,6 @@
 #pragma once
 
+#include "host/atom_event.hpp"
 #include "host/instance.hpp"
 
 #include <cstdint>
@@ -11,16 +12,6 @@
 #include <lv2/urid/urid.h>
 
 namespace duet::host {
-
-/// One atom event on an offline graph's clock: a MIDI message (type midi:MidiEvent) or another
-/// atom a plugin wrote (the meter's meter:Bar objects).
-struct OfflineEvent {
-    std::int64_t frame = 0; ///< on the graph's clock
-    LV2_URID type = 0;
-    std::vector<std::uint8_t> body;
-
-    friend bool operator==(const OfflineEvent&, const OfflineEvent&) = default;
-};
 
 /// The offline backend: several Instances, connected as JACK would connect their clients, run
 /// period by period from a simulated clock, as fast as they compute (free-wheeling).
@@ -62,7 +53,7 @@ public:
 
     /// A MIDI source, `port` ("Duet Player:midi_out"), playing `events` (sorted by frame; each a
     /// MIDI message) into what it is connected to. Throws HostError when the name is taken.
-    void add_source(const std::string& port, std::vector<OfflineEvent> events);
+    void add_source(const std::string& port, std::vector<AtomEvent> events);
 
     /// Connects output `source` (a plugin's output port or a source) to input `destination`.
     /// Throws HostError naming a port that does not exist, or ports of different kinds.
@@ -78,7 +69,7 @@ public:
     /// Records every event output `port` ("Duet Meter:notify") writes from now on.
     void record(const std::string& port);
     /// What `port` has written since record(port).
-    const std::vector<OfflineEvent>& recorded(const std::string& port) const;
+    const std::vector<AtomEvent>& recorded(const std::string& port) const;
 
     /// Runs whole periods until the clock has gone `frames` on (rounded up to a period).
     void run(std::int64_t frames);
@@ -104,7 +95,7 @@ private:
     std::vector<Node*> running_order_;         ///< sources' consumers after the sources
     bool ordered_ = false;
     std::map<std::string, std::unique_ptr<Source>> sources_;
-    std::map<std::string, std::vector<OfflineEvent>> recorded_;
+    std::map<std::string, std::vector<AtomEvent>> recorded_;
 };
 
 } // namespace duet::host

@@ -188,7 +188,7 @@ void MainWindow::build_layout() {
     connect(robot_panel_, &ui::RobotPanel::piano_port_chosen, this, [this](const QString& port) {
         if (engine::Rehearsal* r = rehearsal()) {
             r->set_piano_port(port.toStdString());
-            r->follow_arm();
+            r->poll();
             show_status(tr("The piano's MIDI output: %1").arg(port.isEmpty() ? tr("none") : port));
         }
     });
@@ -675,7 +675,7 @@ void MainWindow::refresh_all() {
         for (ui::PluginStrip* strip : strips_)
             strip->refresh();
         chord_lane_->refresh();
-        rehearsal()->follow_arm();
+        rehearsal()->poll();
         meter_panel_->set_partner(partner_text(rehearsal()->arm_link().state()));
         meter_panel_->refresh();
         robot_panel_->refresh();

@@ -5,6 +5,8 @@
 #include <numbers>
 #include <random>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 namespace duet::accompany {
 
@@ -38,19 +40,53 @@ double rate(double s, const HumanizeOptions& o) {
     return r;
 }
 
+/// ∫ du / r(u) from `from` to `to` (to >= from), by the midpoint rule in steps of at most 1 ms:
+/// exact to well under a microsecond here.
+double integral(double from, double to, const HumanizeOptions& options) {
+    const int n = std::max(1, static_cast<int>(std::ceil((to - from) / 0.001)));
+    const double h = (to - from) / n;
+    double t = 0.0;
+    for (int i = 0; i < n; ++i)
+        t += h / rate(from + (i + 0.5) * h, options);
+    return t;
+}
+
+/// performed_time() at many score times, integrated once from 0 past each in turn (a melody's
+/// notes: linear in its length, where one integral per note is quadratic).
+class PerformedTimes {
+public:
+    PerformedTimes(std::vector<double> times, const HumanizeOptions& options) {
+        std::sort(times.begin(), times.end());
+        times.erase(std::unique(times.begin(), times.end()), times.end());
+        double s = 0.0, t = 0.0;
+        for (const double at : times) {
+            if (at <= 0.0) {
+                known_.emplace_back(at, at);
+                continue;
+            }
+            t += integral(s, at, options);
+            s = at;
+            known_.emplace_back(at, t);
+        }
+    }
+    double at(double s) const {
+        const auto found = std::lower_bound(
+            known_.begin(), known_.end(), s,
+            [](const std::pair<double, double>& k, double v) { return k.first < v; });
+        return found->second; // every time asked for was given to the constructor
+    }
+
+private:
+    std::vector<std::pair<double, double>> known_; ///< (score time, performed time), sorted
+};
+
 } // namespace
 
 double performed_time(double s, const HumanizeOptions& options) {
     check(options);
     if (s <= 0.0)
         return s;
-    // Midpoint rule in steps of at most 1 ms: exact to well under a microsecond here.
-    const int n = std::max(1, static_cast<int>(std::ceil(s / 0.001)));
-    const double h = s / n;
-    double t = 0.0;
-    for (int i = 0; i < n; ++i)
-        t += h / rate((i + 0.5) * h, options);
-    return t;
+    return integral(0.0, s, options);
 }
 
 std::vector<midi::Note> humanize(const std::vector<midi::Note>& notes,
@@ -69,10 +105,17 @@ std::vector<midi::Note> humanize(const std::vector<midi::Note>& notes,
         for (const auto& n : notes)
             if (n.on - first >= fermata_at && (fermata == nullptr || n.on < fermata->on))
                 fermata = &n;
-    const double extra = fermata == nullptr ? 0.0
-                                            : (options.fermata_hold - 1.0) *
-                                                  (performed_time(fermata->off - first, options) -
-                                                   performed_time(fermata->on - first, options));
+    std::vector<double> times;
+    times.reserve(2 * notes.size());
+    for (const auto& n : notes) {
+        times.push_back(n.on - first);
+        times.push_back(n.off - first);
+    }
+    const PerformedTimes performed(std::move(times), options);
+    const double extra = fermata == nullptr
+                             ? 0.0
+                             : (options.fermata_hold - 1.0) * (performed.at(fermata->off - first) -
+                                                               performed.at(fermata->on - first));
     std::mt19937 rng(options.seed);
     std::normal_distribution<double> jitter(0.0, options.jitter);
     std::vector<midi::Note> out;
@@ -81,9 +124,9 @@ std::vector<midi::Note> humanize(const std::vector<midi::Note>& notes,
         midi::Note h = n;
         const bool later = fermata != nullptr && n.on > fermata->on;
         const double delay = later ? extra : 0.0;
-        const double on = first + performed_time(n.on - first, options) + delay;
+        const double on = first + performed.at(n.on - first) + delay;
         const double off =
-            first + performed_time(n.off - first, options) + delay +
+            first + performed.at(n.off - first) + delay +
             (&n == fermata || (!later && fermata != nullptr && n.off > fermata->on) ? extra : 0.0);
         const double shift = options.jitter > 0.0 && n.on > first ? jitter(rng) : 0.0;
         h.on = std::max(first, on + shift);

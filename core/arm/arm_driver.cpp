@@ -6,8 +6,10 @@
 #include "rtde/dashboard_client.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <ctime>
 #include <exception>
 #include <memory>
 #include <optional>
@@ -68,6 +70,8 @@ ArmDriver::ArmDriver(const robot::RobotModel& model, const robot::Keyboard& keyb
     if (!(settings_.stall_timeout > 0.0))
         throw std::invalid_argument("the stall timeout must be positive");
     measure_stroke_leads();
+    sem_init(&step_asked_, 0, 0);
+    sem_init(&step_done_, 0, 0);
 }
 
 void ArmDriver::measure_stroke_leads() {
@@ -117,6 +121,8 @@ void ArmDriver::apply_servo_request() {
 
 ArmDriver::~ArmDriver() {
     stop();
+    sem_destroy(&step_asked_);
+    sem_destroy(&step_done_);
 }
 
 void ArmDriver::start() {
@@ -148,6 +154,28 @@ Clock::time_point deadline_in(double seconds) {
            std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
 }
 
+/// Waits for `semaphore` until `deadline` (steady clock); false when it ran out.
+bool wait_until(sem_t& semaphore, Clock::time_point deadline) noexcept {
+    for (;;) {
+        const auto left = deadline - Clock::now();
+        if (left <= Clock::duration::zero())
+            return sem_trywait(&semaphore) == 0;
+        timespec until{};
+        clock_gettime(CLOCK_REALTIME, &until);
+        const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(left).count();
+        until.tv_sec += static_cast<time_t>(ns / 1'000'000'000);
+        until.tv_nsec += static_cast<long>(ns % 1'000'000'000);
+        if (until.tv_nsec >= 1'000'000'000) {
+            until.tv_nsec -= 1'000'000'000;
+            ++until.tv_sec;
+        }
+        if (sem_timedwait(&semaphore, &until) == 0)
+            return true;
+        if (errno != EINTR && errno != ETIMEDOUT)
+            return false;
+    }
+}
+
 } // namespace
 
 bool ArmDriver::await_free_wheel(double timeout) noexcept {
@@ -167,10 +195,12 @@ bool ArmDriver::advance_to(double t, double timeout) noexcept {
         return false;
     step_target_.store(t);
     const std::uint64_t asked = steps_asked_.fetch_add(1) + 1;
+    sem_post(&step_asked_);
+    // Sleeps until the control thread says the step is done (a done of an earlier step that
+    // ran out is passed over by its number).
     while (steps_done_.load() < asked) {
-        if (!free_wheeling_.load() || Clock::now() > deadline)
-            return false;
-        std::this_thread::yield();
+        if (!free_wheeling_.load() || !wait_until(step_done_, deadline))
+            return steps_done_.load() >= asked;
     }
     return true;
 }
@@ -389,7 +419,8 @@ void ArmDriver::run_simulation(double rate, bool stepped) {
         while (!mode_changed(ArmMode::Simulation, rate)) {
             take_address_requests();
             if (steps_done_.load() == steps_asked_.load()) {
-                std::this_thread::sleep_for(std::chrono::microseconds(50));
+                // Woken by the host's next step; every 10 ms to see a change of mode.
+                wait_until(step_asked_, deadline_in(0.01));
                 continue;
             }
             const std::uint64_t asked = steps_asked_.load();
@@ -398,6 +429,7 @@ void ArmDriver::run_simulation(double rate, bool stepped) {
                 cycle(t0 + static_cast<double>(++cycles) * period);
             stepped_now_.store(until);
             steps_done_.store(asked);
+            sem_post(&step_done_);
         }
         // Back on the steady clock, from where the stepped one had got to.
         steady_offset_.store(stepped_now_.load() -

@@ -22,6 +22,8 @@
 #include <string_view>
 #include <thread>
 
+#include <semaphore.h>
+
 namespace duet::arm {
 
 /// How the ArmDriver drives the arm.
@@ -221,6 +223,7 @@ private:
     std::atomic<double> stepped_now_{0.0};
     std::atomic<double> step_target_{0.0};
     std::atomic<std::uint64_t> steps_asked_{0}, steps_done_{0};
+    sem_t step_asked_{}, step_done_{}; ///< posted with each step asked and each step done
 
     std::atomic<bool> quit_{false};
     std::thread thread_;

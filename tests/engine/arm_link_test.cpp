@@ -81,7 +81,7 @@ TEST_F(ArmLinkTest, TheAccompanistAnticipatesByTheLeadTheArmNeeds) {
     arm.set_control(rob::symbols::lookahead, 0.05f);
     ASSERT_TRUE(eventually(
         [&] {
-            rehearsal.follow_arm();
+            rehearsal.poll();
             return arm.control(rob::symbols::lead) > before + 0.005f &&
                    accompanist.control(acc::symbols::lead) == lead_for(arm);
         },
@@ -91,7 +91,7 @@ TEST_F(ArmLinkTest, TheAccompanistAnticipatesByTheLeadTheArmNeeds) {
 
     // Bypassed, the arm is out of the patch: no lead, and the chords are heard again.
     arm.set_bypassed(true);
-    EXPECT_TRUE(rehearsal.follow_arm());
+    EXPECT_TRUE(rehearsal.poll());
     EXPECT_EQ(accompanist.control(acc::symbols::lead), 0.0f);
     EXPECT_EQ(accompanist.control(acc::symbols::anticipate), 0.0f);
     EXPECT_FALSE(rehearsal.arm_link().state().arm_active);
@@ -109,7 +109,7 @@ TEST_F(ArmLinkTest, WhatSoundsIsWhatIsMeasuredAndNothingIsDoubled) {
     // The cues unpatched from the arm (qjackctl): no arm is active, the chords are the partner.
     observer.disconnect(port("Duet Accompanist", acc::symbols::cue_out),
                         port("Duet Robot", rob::symbols::cue_in));
-    EXPECT_TRUE(rehearsal.follow_arm());
+    EXPECT_TRUE(rehearsal.poll());
     EXPECT_EQ(rehearsal.arm_link().state().partner, PartnerSource::chords);
     EXPECT_EQ(fed(synth_in()), std::vector<std::string>{chords_out()});
     EXPECT_EQ(fed(partner_in()), std::vector<std::string>{chords_out()});
@@ -120,7 +120,7 @@ TEST_F(ArmLinkTest, WhatSoundsIsWhatIsMeasuredAndNothingIsDoubled) {
     observer.connect(port("Duet Accompanist", acc::symbols::cue_out),
                      port("Duet Robot", rob::symbols::cue_in));
     rehearsal.robot()->set_control(rob::symbols::mode, rob::modes::robot);
-    EXPECT_TRUE(rehearsal.follow_arm());
+    EXPECT_TRUE(rehearsal.poll());
     EXPECT_EQ(rehearsal.arm_link().state().partner, PartnerSource::none);
     EXPECT_TRUE(fed(synth_in()).empty());
     EXPECT_TRUE(fed(partner_in()).empty());
@@ -132,7 +132,7 @@ TEST_F(ArmLinkTest, WhatSoundsIsWhatIsMeasuredAndNothingIsDoubled) {
     rehearsal.set_piano_port(piano.port_name());
     const std::vector<std::string> foreign = rehearsal.foreign_midi_outputs();
     EXPECT_NE(std::find(foreign.begin(), foreign.end(), piano.port_name()), foreign.end());
-    EXPECT_TRUE(rehearsal.follow_arm());
+    EXPECT_TRUE(rehearsal.poll());
     EXPECT_EQ(rehearsal.arm_link().state().partner, PartnerSource::piano);
     EXPECT_EQ(fed(partner_in(), {piano.port_name()}), std::vector<std::string>{piano.port_name()});
     EXPECT_TRUE(fed(synth_in(), {piano.port_name()}).empty());
@@ -167,7 +167,7 @@ DefaultSessionTake take_default_session(ArmLinkTest& t, double drift, double jit
     TakeRecorder recorder(rehearsal);
     EXPECT_TRUE(eventually([&] { return recorder.connected(); }));
     EXPECT_TRUE(eventually([&] {
-        rehearsal.follow_arm();
+        rehearsal.poll();
         return rehearsal.accompanist()->pending_control_changes() == 0 &&
                rehearsal.robot()->pending_control_changes() == 0;
     }));

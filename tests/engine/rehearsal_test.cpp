@@ -92,6 +92,12 @@ TEST_F(RehearsalTest, TheDemoPlaysChordsIntoTheSynthAndTheMeterMeasures) {
 
     const RecordedTake take = recorder.take(start);
     ASSERT_GE(take.chords.size(), 9u);
+    // The meter's own per-bar messages reached the take: as many bars measured as it counts.
+    std::size_t measured = 0;
+    for (const auto& bar : take.meter_bars)
+        measured += bar.time_gap ? 1 : 0;
+    EXPECT_GE(measured, 3u);
+    EXPECT_EQ(static_cast<float>(measured), take.meter.at("bars_measured"));
     // The first chord sounds on bar 2's line: a bar (four beats at 100 BPM) after the first note.
     EXPECT_NEAR(take.chords.front().on - take.melody.front().on, 2.4, 0.05);
     const TakeFiles files = write_take(take, dir);

@@ -3,7 +3,12 @@
 #include "jack_fixture.hpp"
 #include "support/eventually.hpp"
 
+#include <cstring>
+#include <vector>
+
 #include <gmock/gmock.h>
+
+#include <lv2/atom/atom.h>
 
 namespace duet::host::test {
 namespace {
@@ -41,6 +46,28 @@ TEST_F(HostJackTest, OnlyMidiAtomPortsBecomeJackPorts) {
     EXPECT_EQ(ports_of("Duet Meter"),
               (std::set<std::string>{"Duet Meter:human_in", "Duet Meter:partner_in",
                                      "Duet Meter:piano_in"}));
+}
+
+// The meter's notify port has no JACK port: what it writes reaches this thread over the ring,
+// stamped on the host's clock. Its first message is the meter:Reset of a new take, in its first
+// period.
+TEST_F(HostJackTest, AnAtomOutputWithoutAJackPortReachesTheOwnersThread) {
+    JackInstance meter(world, meter_uri, options());
+    std::vector<PortAtomEvent> events;
+    ASSERT_TRUE(eventually([&] {
+        for (PortAtomEvent& e : meter.drain_atom_outputs())
+            events.push_back(std::move(e));
+        return !events.empty();
+    }));
+    EXPECT_EQ(events.front().port, meter.port("notify").index);
+    EXPECT_EQ(events.front().event.type, world.urids().map(LV2_ATOM__Object));
+    ASSERT_GE(events.front().event.body.size(), sizeof(LV2_Atom_Object_Body));
+    LV2_Atom_Object_Body object{};
+    std::memcpy(&object, events.front().event.body.data(), sizeof object);
+    EXPECT_EQ(object.otype, world.urids().map("http://duet-music.org/plugins/meter#Reset"));
+    EXPECT_GE(events.front().event.frame, 0);
+    EXPECT_EQ(meter.atom_outputs_dropped(), 0u);
+    EXPECT_EQ(meter.non_midi_output_events(), 0u) << "notify is no MIDI port";
 }
 
 TEST_F(HostJackTest, TwoInstancesOfOnePluginAreTwoClients) {

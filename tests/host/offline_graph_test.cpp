@@ -33,17 +33,17 @@ constexpr const char* meter_uri = "http://duet-music.org/plugins/meter";
 constexpr std::uint32_t block = 256;
 constexpr std::int64_t first = 48000; // the melody's first note, 1 s in
 
-std::vector<OfflineEvent> melody(World& world) {
+std::vector<AtomEvent> melody(World& world) {
     const LV2_URID midi = world.urids().map(LV2_MIDI__MidiEvent);
-    std::vector<OfflineEvent> events;
+    std::vector<AtomEvent> events;
     for (const Event& e : take::melody(first))
         events.push_back({e.frame, midi, {e.bytes.begin(), e.bytes.end()}});
     return events;
 }
 
-std::vector<Event> midi_of(const std::vector<OfflineEvent>& recorded) {
+std::vector<Event> midi_of(const std::vector<AtomEvent>& recorded) {
     std::vector<Event> events;
-    for (const OfflineEvent& e : recorded) {
+    for (const AtomEvent& e : recorded) {
         Event out{e.frame, {}};
         std::copy_n(e.body.begin(), std::min<std::size_t>(3, e.body.size()), out.bytes.begin());
         events.push_back(out);
@@ -116,8 +116,8 @@ ArmTake play_through_the_arm(World& world) {
     played.required_lead = robot.control("lead");
     const float lead = std::ceil(played.required_lead * 1000.0f) / 1000.0f;
     set_up_accompanist(accompanist, lead);
-    std::vector<OfflineEvent> events = melody(world);
-    for (OfflineEvent& e : events)
+    std::vector<AtomEvent> events = melody(world);
+    for (AtomEvent& e : events)
         e.frame += graph.clock();
     graph.add_source("Duet Player:midi_out", std::move(events));
     graph.connect("Duet Player:midi_out", "Duet Accompanist:melody_in");
@@ -180,7 +180,7 @@ TEST_F(OfflineGraphTest, TheMeterMeasuresTheBarsOnTheHostsClock) {
     const plugins::meter::BarMessageReader reader(
         [this](const char* uri) { return world.urids().map(uri); });
     std::vector<plugins::meter::BarMessage> messages;
-    for (const OfflineEvent& e : graph.recorded("Duet Meter:notify")) {
+    for (const AtomEvent& e : graph.recorded("Duet Meter:notify")) {
         std::string problem;
         const auto message = reader.read(e.frame, e.type, e.body.data(),
                                          static_cast<std::uint32_t>(e.body.size()), problem);
