@@ -184,6 +184,8 @@ void OfflineRehearsal::follow_arm() {
         graph_->record(arm_.partner_port);
     if (host::Instance* m = meter())
         graph_->record(port_name(graph_->client_of(*m), met::symbols::notify));
+    if (host::Instance* a = accompanist())
+        graph_->record(port_name(graph_->client_of(*a), acc::symbols::notify));
     char line[160];
     std::snprintf(line, sizeof line, "partner: %s (%s); lead %.3f s%s", arm_.partner_port.c_str(),
                   std::string(name(arm_.partner)).c_str(), arm_.lead,
@@ -231,8 +233,20 @@ RecordedTake OfflineRehearsal::play(double tail) {
         }
         take.meter_bars = met::latest_per_bar(messages);
     }
-    if (host::Instance* a = accompanist())
+    if (host::Instance* a = accompanist()) {
         take.accompanist = control_outputs(*a);
+        const acc::BarReportReader reader(
+            [this](const char* uri) { return world_->urids().map(uri); });
+        for (const host::AtomEvent& e :
+             graph_->recorded(port_name(graph_->client_of(*a), acc::symbols::notify))) {
+            std::string problem;
+            if (auto report = reader.read(e.frame - start_, e.type, e.body.data(),
+                                          static_cast<std::uint32_t>(e.body.size()), problem))
+                take.accompanist_bars.push_back(*report);
+            else
+                say("accompanist: a report left out: " + problem);
+        }
+    }
     for (host::Instance* instance : graph_->plugins())
         take.events_lost += instance->midi_dropped();
     return take;

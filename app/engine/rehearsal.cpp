@@ -118,27 +118,44 @@ void Rehearsal::open_plugins() {
 }
 
 void Rehearsal::take_messages() {
+    const auto map = [this](const char* uri) { return world_->urids().map(uri); };
     for (const auto& instance : plugins_) {
         std::vector<host::PortAtomEvent> events = instance->drain_atom_outputs();
-        if (events.empty() || instance->uri() != met::uris::plugin)
+        if (events.empty())
             continue;
-        if (!message_reader_)
-            message_reader_ = std::make_unique<met::BarMessageReader>(
-                [this](const char* uri) { return world_->urids().map(uri); });
+        const bool meter = instance->uri() == met::uris::plugin;
+        const bool accompanist = instance->uri() == acc::uris::plugin;
+        if (meter && !message_reader_)
+            message_reader_ = std::make_unique<met::BarMessageReader>(map);
+        if (accompanist && !report_reader_)
+            report_reader_ = std::make_unique<acc::BarReportReader>(map);
         for (const host::PortAtomEvent& e : events) {
             std::string problem;
-            if (auto message =
-                    message_reader_->read(e.event.frame, e.event.type, e.event.body.data(),
-                                          static_cast<std::uint32_t>(e.event.body.size()), problem))
-                meter_messages_.push_back(*message);
-            else
-                say("meter: a message left out: " + problem);
+            const auto size = static_cast<std::uint32_t>(e.event.body.size());
+            if (meter) {
+                if (auto message = message_reader_->read(e.event.frame, e.event.type,
+                                                         e.event.body.data(), size, problem)) {
+                    meter_messages_.push_back(*message);
+                    ++meter_messages_taken_;
+                } else {
+                    say("meter: a message left out: " + problem);
+                }
+            } else if (accompanist) {
+                if (auto report = report_reader_->read(e.event.frame, e.event.type,
+                                                       e.event.body.data(), size, problem))
+                    accompanist_reports_.push_back(*report);
+                else
+                    say("accompanist: a report left out: " + problem);
+            }
         }
-        if (meter_messages_.size() > kKeptMessages)
-            meter_messages_.erase(meter_messages_.begin(),
-                                  meter_messages_.end() -
-                                      static_cast<std::ptrdiff_t>(kKeptMessages));
     }
+    const auto keep_latest = [](auto& messages) {
+        if (messages.size() > kKeptMessages)
+            messages.erase(messages.begin(),
+                           messages.end() - static_cast<std::ptrdiff_t>(kKeptMessages));
+    };
+    keep_latest(meter_messages_);
+    keep_latest(accompanist_reports_);
 }
 
 void Rehearsal::open_player() {

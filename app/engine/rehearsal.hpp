@@ -1,5 +1,6 @@
 #pragma once
 
+#include "accompanist.lv2/bar_report_reader.hpp"
 #include "engine/arm_link.hpp"
 #include "engine/performance.hpp"
 #include "engine/server.hpp"
@@ -159,6 +160,14 @@ public:
         return meter_messages_;
     }
     static constexpr std::size_t kKeptMessages = 100000;
+    /// How many meter messages have been taken since the session opened (meter_messages() holds
+    /// the latest of them): a reader keeps this count to find the ones it has not seen.
+    std::uint64_t meter_messages_taken() const { return meter_messages_taken_; }
+    /// The accompanist's decisions taken so far (the latest `kKeptMessages`), stamped on the
+    /// host's clock, in the order made.
+    const std::vector<plugins::accompanist::BarDecision>& accompanist_reports() const {
+        return accompanist_reports_;
+    }
     const ArmLink& arm_link() const { return arm_link_; }
     /// The real piano's MIDI output, measured as the partner in robot mode (the session's
     /// robot.piano_port); saved by capture().
@@ -175,7 +184,8 @@ public:
 
 private:
     void open_plugins();
-    /// Drains the plugins' atom outputs: the meter's into meter_messages_.
+    /// Drains the plugins' atom outputs: the meter's into meter_messages_, the accompanist's into
+    /// accompanist_reports_.
     void take_messages();
     void open_player();
     void connect_all();
@@ -196,7 +206,10 @@ private:
     std::unique_ptr<jack::MidiPlayer> player_;
     Performance played_; ///< the player's, when the session has one
     std::vector<plugins::meter::BarMessage> meter_messages_;
+    std::uint64_t meter_messages_taken_ = 0;
     std::unique_ptr<plugins::meter::BarMessageReader> message_reader_;
+    std::vector<plugins::accompanist::BarDecision> accompanist_reports_;
+    std::unique_ptr<plugins::accompanist::BarReportReader> report_reader_;
     std::set<std::string> ignored_;
     std::vector<std::string> warnings_;
     ArmLink arm_link_{*this};

@@ -5,6 +5,7 @@
 #include "audio/wav_file.hpp"
 #include "metrics/analysis.hpp"
 #include "midi/midi_file.hpp"
+#include "music/chord.hpp"
 #include "synth/offline_render.hpp"
 
 #include <algorithm>
@@ -200,6 +201,13 @@ RecordedTake TakeRecorder::take(jack_nframes_t start) {
         messages.push_back(m);
     }
     take.meter_bars = plugins::meter::latest_per_bar(messages);
+    for (plugins::accompanist::BarDecision d : rehearsal_.accompanist_reports()) {
+        const auto since = static_cast<std::int32_t>(static_cast<jack_nframes_t>(d.frame) - start);
+        if (since < 0)
+            continue;
+        d.frame = since;
+        take.accompanist_bars.push_back(d);
+    }
     take.events_lost =
         melody_.overflowed() + melody_.rejected() + chords_.overflowed() + chords_.rejected();
     return take;
@@ -262,6 +270,27 @@ TakeFiles write_take(const RecordedTake& take, const std::filesystem::path& dir)
     const auto optional = [](const std::optional<double>& v) {
         return v ? json(*v) : json(nullptr);
     };
+    json accompanist_bars = json::array();
+    for (const auto& d : take.accompanist_bars) {
+        json probabilities = json::object();
+        for (const music::Chord c : music::kAllChords)
+            probabilities[std::string(music::name(c))] =
+                d.probabilities[static_cast<std::size_t>(music::index(c))];
+        const bool known = d.chord >= 0 && d.chord < music::kChordCount;
+        const std::string chord =
+            known ? std::string(music::name(music::kAllChords[static_cast<std::size_t>(d.chord)]))
+                  : std::string();
+        accompanist_bars.push_back(
+            {{"number", d.number},
+             {"played", d.played},
+             {"chord", known ? json(chord) : json(nullptr)},
+             {"probabilities", probabilities},
+             {"strokes", d.strokes},
+             {"tempo", d.tempo},
+             {"decided", static_cast<double>(d.frame) / take.sample_rate},
+             {"bar_line", static_cast<double>(d.frame + d.line_offset) / take.sample_rate},
+             {"model", d.used_lstm ? "lstm" : "template"}});
+    }
     json meter_bars = json::array();
     for (const auto& bar : take.meter_bars)
         meter_bars.push_back({{"number", bar.number},
@@ -288,9 +317,11 @@ TakeFiles write_take(const RecordedTake& take, const std::filesystem::path& dir)
         {"analysis", analysis},
         {"meter", meter},
         {"meter_bars", meter_bars},
+        {"accompanist_bars", accompanist_bars},
         {"accompanist_outputs", accompanist},
-        {"note", "the accompanist's per-bar reports are not available from the plugin; bars, "
-                 "strokes and gaps are measured from the recorded MIDI"}};
+        {"note", "bars, strokes and gaps in analysis are measured from the recorded MIDI; "
+                 "meter_bars and accompanist_bars are the plugins' own messages (chords in C, "
+                 "the model's key)"}};
     std::ofstream out(files.json);
     out << document.dump(2) << "\n";
     out.close();

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "accompanist.lv2/bar_report_reader.hpp"
 #include "engine/rehearsal.hpp"
 #include "jack/midi_recorder.hpp"
 #include "meter.lv2/bar_message_reader.hpp"
@@ -36,6 +37,9 @@ struct RecordedTake {
     /// The meter's per-bar messages (meter:Bar), the latest of each bar, in bar order; empty
     /// when the host did not hear them.
     std::vector<plugins::meter::BarMessage> meter_bars;
+    /// The accompanist's decisions (accompanist:Bar), in the order made, frames from the take's
+    /// start; empty when the host did not hear them.
+    std::vector<plugins::accompanist::BarDecision> accompanist_bars;
 };
 
 /// Records a take of a rehearsal: two MidiRecorders, opened as helper clients that capture()
@@ -105,7 +109,8 @@ struct TakeFiles {
     std::filesystem::path json; ///< take.json: the notes' counts, the chord strokes, the analysis
                                 ///< of the recorded MIDI, the meter's readings and its per-bar
                                 ///< messages (meter_bars, as the meter sent them; empty when the
-                                ///< host did not hear them)
+                                ///< host did not hear them) and the accompanist's decisions
+                                ///< (accompanist_bars)
     std::filesystem::path wav;  ///< take.wav: both tracks through the synth; empty when the take
                                 ///< has no soundfont
 };

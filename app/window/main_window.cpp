@@ -144,7 +144,7 @@ void MainWindow::build_transport() {
     stop_->setToolTip(tr("Stop the built-in player"));
     reset_ = bar->addAction(tr("↺ Reset phrase"), this, [this] {
         transport_->reset_phrase();
-        meter_panel_->clear();
+        clear_meter();
         show_status(tr("Phrase reset: the next note is bar 1"));
     });
     reset_->setToolTip(tr("End the accompanist's phrase now: its chords stop and the next note "
@@ -378,7 +378,8 @@ void MainWindow::bind() {
     };
     chord_lane_->set_surface(surface_of(r->accompanist()));
     meter_panel_->set_surface(surface_of(r->meter()));
-    meter_panel_->clear();
+    meter_messages_read_ = r->meter_messages_taken();
+    clear_meter();
     robot_panel_->set_surface(surface_of(r->robot()));
     offer_piano_ports();
     piano_roll_->clear();
@@ -678,6 +679,7 @@ void MainWindow::refresh_all() {
         rehearsal()->poll();
         meter_panel_->set_partner(partner_text(rehearsal()->arm_link().state()));
         meter_panel_->refresh();
+        show_meter_bars();
         robot_panel_->refresh();
         if (transport_) {
             transport_->poll();
@@ -802,13 +804,42 @@ bool MainWindow::on_save_as() {
     return true;
 }
 
+void MainWindow::clear_meter() {
+    bar_gaps_.clear();
+    meter_panel_->clear();
+}
+
+void MainWindow::show_meter_bars() {
+    const engine::Rehearsal* r = rehearsal();
+    if (r == nullptr)
+        return;
+    const auto& messages = r->meter_messages();
+    const std::uint64_t taken = r->meter_messages_taken();
+    // The messages not read yet are the last (taken − read) kept.
+    const std::uint64_t unread =
+        std::min<std::uint64_t>(taken - meter_messages_read_, messages.size());
+    for (auto m = messages.end() - static_cast<std::ptrdiff_t>(unread); m != messages.end(); ++m) {
+        if (m->kind == plugins::meter::BarMessage::Kind::reset)
+            bar_gaps_.clear(); // the meter began a new take
+        else if (m->time_gap)
+            bar_gaps_[m->number] = *m->time_gap * 1000.0;
+        else
+            bar_gaps_.erase(m->number);
+    }
+    meter_messages_read_ = taken;
+    QList<QPointF> points;
+    for (const auto& [bar, gap] : bar_gaps_)
+        points.append(QPointF(static_cast<double>(bar), gap));
+    meter_panel_->show_bars(points);
+}
+
 void MainWindow::on_record(bool on) {
     if (!transport_)
         return;
     try {
         if (on) {
             transport_->record();
-            meter_panel_->clear();
+            clear_meter();
             show_status(transport_->has_player() && !transport_->playing()
                             ? tr("Recording: the take starts with the player (Play)")
                             : tr("Recording"));

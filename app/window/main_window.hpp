@@ -15,6 +15,7 @@
 #include <chrono>
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -223,6 +224,14 @@ private:
     std::vector<ui::PluginStrip*> strips_;
     ui::ChordLane* chord_lane_ = nullptr;
     ui::MeterPanel* meter_panel_ = nullptr;
+    /// The meter's per-bar time gaps of the take shown (bar number → ms), from its messages, and
+    /// how many of the rehearsal's meter messages have been read into them.
+    std::map<std::int64_t, double> bar_gaps_;
+    std::uint64_t meter_messages_read_ = 0;
+    /// Reads the meter's new messages into the chart.
+    void show_meter_bars();
+    /// A new take on the chart: forgets the bars shown.
+    void clear_meter();
     ui::PianoRollView* piano_roll_ = nullptr;
     ui::RobotPanel* robot_panel_ = nullptr;
     QLabel* server_label_ = nullptr;

@@ -63,7 +63,32 @@ struct Kinematics::Solvers {
 Kinematics::Kinematics(const RobotModel& model) : Kinematics(model, IkOptions{}) {}
 
 Kinematics::Kinematics(const RobotModel& model, const IkOptions& ik)
-    : model_(model), options_(ik), solvers_(std::make_unique<Solvers>(model_.chain(), ik)) {}
+    : model_(model), options_(ik), solvers_(std::make_unique<Solvers>(model_.chain(), ik)) {
+    for (const KDL::Segment& segment : solvers_->chain.segments)
+        reach_ += segment.getFrameToTip().p.Norm();
+    double finger = 0.0;
+    for (Finger f : kAllFingers)
+        finger = std::max(finger, model_.fingertip_offset(f).translation().norm());
+    reach_ += finger;
+}
+
+std::vector<Eigen::Vector3d> Kinematics::segment_points(const Joints& q) const {
+    std::vector<Eigen::Vector3d> points;
+    points.reserve(solvers_->chain.getNrOfSegments() + 1);
+    points.push_back(Eigen::Vector3d::Zero());
+    // Segment by segment on a copy of the chain's segments' poses: KDL joints cache their last
+    // pose, so the solvers' chain is not walked from a const method.
+    KDL::Frame frame = KDL::Frame::Identity();
+    int joint = 0;
+    for (const KDL::Segment& segment : solvers_->chain.segments) {
+        double angle = 0.0;
+        if (segment.getJoint().getType() != KDL::Joint::None && joint < kJointCount)
+            angle = q(joint++);
+        frame = frame * KDL::Segment(segment).pose(angle);
+        points.emplace_back(frame.p.x(), frame.p.y(), frame.p.z());
+    }
+    return points;
+}
 
 Kinematics::~Kinematics() = default;
 Kinematics::Kinematics(Kinematics&&) noexcept = default;

@@ -4,6 +4,7 @@
 #include "robot/robot_model.hpp"
 
 #include <memory>
+#include <vector>
 
 namespace duet::robot {
 
@@ -50,6 +51,12 @@ public:
     Pose hand(const Joints& q) noexcept;
     Pose fingertip(const Joints& q, Finger f) noexcept;
     Fingertips fingertips(const Joints& q) noexcept;
+    /// Base-frame positions along the chain, for drawing: the base origin, then the tip of
+    /// every segment in order (the next joint's origin; the last is the hand). Allocates.
+    std::vector<Eigen::Vector3d> segment_points(const Joints& q) const;
+    /// The chain stretched straight: the sum of its segments' lengths and the farthest
+    /// fingertip's offset. No point of any pose is farther than that from the base.
+    double reach() const noexcept { return reach_; }
     /// The hand's geometric Jacobian: twist (v at the hand origin, ω), base-frame axes.
     Jacobian jacobian(const Joints& q) noexcept;
     /// d(fingertip position)/dq, base-frame axes.
@@ -63,6 +70,7 @@ private:
     RobotModel model_;
     IkOptions options_;
     std::unique_ptr<Solvers> solvers_;
+    double reach_ = 0.0;
 };
 
 } // namespace duet::robot

@@ -4,6 +4,7 @@ duet_add_lv2_bundle(
     SOURCES
         lv2_entry.cpp
         accompanist.cpp
+        bar_reports.cpp
         controls.cpp
         ../common/midi_input.cpp
         ../common/midi_output.cpp

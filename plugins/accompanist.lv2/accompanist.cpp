@@ -45,7 +45,7 @@ Accompanist::Accompanist(double sample_rate, const std::filesystem::path& bundle
       lstm_(load_lstm(bundle / model_file, map, log)),
       engine_(sample_rate, accompany::Settings{}, lstm_.get()), applied_(engine_.settings()),
       saved_model_(static_cast<int>(applied_.model)), saved_key_(accompany::key_code(applied_.key)),
-      chords_out_(map), cue_out_(map) {}
+      chords_out_(map), cue_out_(map), reports_out_(map) {}
 
 void Accompanist::connect(std::uint32_t port, void* data) noexcept {
     if (port < port_count)
@@ -112,6 +112,7 @@ void Accompanist::run(std::uint32_t frames) noexcept {
         read_notes(static_cast<const LV2_Atom_Sequence*>(ports_[port_melody_in]), atom_sequence_,
                    midi_event_, frames, input_);
     input_dropped_ += input.dropped;
+    const std::int64_t period_start = engine_.now();
     engine_.process(frames, std::span<const midi::MidiEvent>(input_.data(), input.count));
     chords_out_.write(static_cast<LV2_Atom_Sequence*>(ports_[port_chords_out]), engine_.chords());
     // Each chord on cue_out carries its lead, so the robot strikes when this engine meant.
@@ -119,6 +120,12 @@ void Accompanist::run(std::uint32_t frames) noexcept {
         midi::cue_lead::stamp(engine_.cues(), applied_.lead, stamped_cues_, cues_dropped_);
     cue_out_.write(static_cast<LV2_Atom_Sequence*>(ports_[port_cue_out]),
                    std::span<const midi::MidiEvent>(stamped_cues_.data(), cues));
+    // Each decision goes out on notify, its bar line timed from this cycle's first frame.
+    reports_out_.begin(static_cast<LV2_Atom_Sequence*>(ports_[port_notify]));
+    while (const auto report = engine_.reports().try_pop())
+        if (!reports_out_.write(*report, report->bar_line - period_start))
+            ++reports_dropped_;
+    reports_out_.end();
     write_outputs();
 }
 

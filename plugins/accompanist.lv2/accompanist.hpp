@@ -1,6 +1,7 @@
 #pragma once
 
 #include "accompany/engine.hpp"
+#include "bar_reports.hpp"
 #include "common/midi_output.hpp"
 #include "controls.hpp"
 #include "midi/midi_event.hpp"
@@ -81,6 +82,8 @@ private:
     bool reset_high_ = false; ///< the reset trigger's level in the last period
     MidiOutput chords_out_;
     MidiOutput cue_out_;
+    BarReportWriter reports_out_;
+    std::uint64_t reports_dropped_ = 0; ///< reports notify had no room for
     /// The engine's cues with their lead (midi::cue_lead): two controllers before each chord,
     /// and every event of a period could begin one.
     std::array<midi::MidiEvent, 3 * accompany::Engine::max_events_per_period> stamped_cues_{};

@@ -21,6 +21,27 @@ inline constexpr const char* stateVersion =
     "http://duet-music.org/plugins/accompanist#stateVersion";
 inline constexpr const char* model = "http://duet-music.org/plugins/accompanist#model";
 inline constexpr const char* key = "http://duet-music.org/plugins/accompanist#key";
+
+// notify: one accompanist:Bar object per decision, sent in the period the bar's chord is decided,
+// at its frame 0, with the properties:
+//   number         atom:Long    the phrase's bar the chord is for (2, 3, ...)
+//   played         atom:Bool    false: the previous bar was silent, the bar rests
+//   chord          atom:Int     the downbeat's chord, in C (chords:: values; -1 resting)
+//   probabilities  atom:Vector of atom:Float, the model's seven (chords:: order)
+//   strokes        atom:Int     CK
+//   tempo          atom:Double  the tracked tempo at the decision, BPM
+//   lineOffset     atom:Long    frames from the event to the bar's predicted first beat
+//   usedLstm       atom:Bool    the LSTM decided (else the template)
+inline constexpr const char* Bar = "http://duet-music.org/plugins/accompanist#Bar";
+inline constexpr const char* number = "http://duet-music.org/plugins/accompanist#number";
+inline constexpr const char* played = "http://duet-music.org/plugins/accompanist#played";
+inline constexpr const char* chord = "http://duet-music.org/plugins/accompanist#chord";
+inline constexpr const char* probabilities =
+    "http://duet-music.org/plugins/accompanist#probabilities";
+inline constexpr const char* strokes = "http://duet-music.org/plugins/accompanist#strokes";
+inline constexpr const char* tempo = "http://duet-music.org/plugins/accompanist#tempo";
+inline constexpr const char* lineOffset = "http://duet-music.org/plugins/accompanist#lineOffset";
+inline constexpr const char* usedLstm = "http://duet-music.org/plugins/accompanist#usedLstm";
 } // namespace uris
 
 /// The version of the state properties this build writes.
@@ -57,6 +78,7 @@ inline constexpr const char* reset = "reset";
 inline constexpr const char* listen = "listen";
 inline constexpr const char* downbeat_window = "downbeat_window";
 inline constexpr const char* pickup = "pickup";
+inline constexpr const char* notify = "notify";
 } // namespace symbols
 
 /// Values of the `model` control.

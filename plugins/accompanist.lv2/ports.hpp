@@ -32,6 +32,7 @@ enum PortIndex : std::uint32_t {
     port_listen,          ///< control in: toggle, re-choose each stroke from the bar heard so far
     port_downbeat_window, ///< control in: s the downbeat stroke may wait for the human's note
     port_pickup,          ///< control in: beats before bar 1 (anacrusis), -1 found from the notes
+    port_notify,          ///< atom:Sequence out: an accompanist:Bar object per decision
     port_count
 };
 

@@ -7,6 +7,7 @@
 #include "accompanist_uris.hpp"
 #include "accompany/engine.hpp"
 #include "allocation/allocation_counter.hpp"
+#include "bar_report_reader.hpp"
 #include "lv2_test_host.hpp"
 #include "model/lstm_chord_model.hpp"
 #include "music/chord.hpp"
@@ -130,7 +131,8 @@ TEST(AccompanistBundle, LoadsAsDuetAccompanistWithItsPorts) {
                                                symbols::reset,
                                                symbols::listen,
                                                symbols::downbeat_window,
-                                               symbols::pickup};
+                                               symbols::pickup,
+                                               symbols::notify};
     ASSERT_EQ(lilv_plugin_get_num_ports(plugin), expected.size());
     for (std::uint32_t i = 0; i < expected.size(); ++i) {
         const LilvPort* port = lilv_plugin_get_port_by_index(plugin, i);
@@ -405,6 +407,36 @@ TEST_P(AccompanistInLilv, TemplateChordsSoundOnTheBarLines) {
     EXPECT_EQ(chords, take::chords(first));
     EXPECT_EQ(take_midi(host, symbols::cue_out), take::with_lead(chords, 0));
     EXPECT_EQ(host.allocations(), 0u);
+
+    // Each decision went out on notify: bars 2 to 4 with their chords, one stroke, the bar line
+    // where the take puts it; bar 5 rests (bar 4 was silent).
+    const accompanist::BarReportReader reader([this](const char* uri) { return host.map(uri); });
+    std::vector<accompanist::BarDecision> decisions;
+    for (const Lv2TestHost::OutputAtom& out : host.take_output(symbols::notify)) {
+        std::string problem;
+        const auto d = reader.read(static_cast<std::int64_t>(out.frame), out.atom().type,
+                                   out.bytes.data() + sizeof(LV2_Atom), out.atom().size, problem);
+        ASSERT_TRUE(d) << problem;
+        decisions.push_back(*d);
+    }
+    ASSERT_EQ(decisions.size(), 4u);
+    const music::Chord expected[] = {music::Chord::C, music::Chord::C, music::Chord::G};
+    for (std::size_t b = 0; b < decisions.size(); ++b) {
+        const accompanist::BarDecision& d = decisions[b];
+        EXPECT_EQ(d.number, static_cast<std::int64_t>(b + 2));
+        EXPECT_EQ(d.frame + d.line_offset, first + static_cast<std::int64_t>(b + 1) * take::bar)
+            << "bar " << d.number;
+        EXPECT_FALSE(d.used_lstm);
+        EXPECT_NEAR(d.tempo, 120.0, 1e-3);
+        if (b < 3) {
+            EXPECT_TRUE(d.played);
+            EXPECT_EQ(d.chord, music::index(expected[b]));
+            EXPECT_EQ(d.strokes, 1);
+        } else {
+            EXPECT_FALSE(d.played);
+            EXPECT_EQ(d.chord, -1);
+        }
+    }
 }
 
 // Anticipating with lead 0.1 s = 4800 frames: the chord is decided 0.1 s before each bar line,

@@ -78,5 +78,28 @@ TEST(MeterPanel, AddsAPointPerMeasuredBarAndClearsOnANewTake) {
     EXPECT_NEAR(panel.time_gaps()[0].y(), 10.0, 1e-3);
 }
 
+// Given the meter's own per-bar results, the chart shows each measured bar at its number, bars
+// 2, 3 and 5 here (bar 4 had no partner downbeat), two of them closed between two refreshes; the
+// controls then add no point of their own.
+TEST(MeterPanel, ShowsTheMetersBarsAtTheirNumbers) {
+    FakeSurface meter(controls_of(meter_uri));
+    MeterPanel panel;
+    panel.set_surface(&meter);
+    panel.show_bars({{2.0, 31.0}, {3.0, -12.0}});
+    panel.show_bars({{2.0, 31.0}, {3.0, -12.0}, {5.0, 24.0}});
+    meter.write("last_tg", 0.024f);
+    meter.write("bars_measured", 3.0f);
+    meter.write("valid", kAllValid);
+    panel.refresh();
+    const QList<QPointF> points = panel.time_gaps();
+    ASSERT_EQ(points.size(), 3);
+    EXPECT_EQ(points[0], QPointF(2.0, 31.0));
+    EXPECT_EQ(points[1], QPointF(3.0, -12.0));
+    EXPECT_EQ(points[2], QPointF(5.0, 24.0));
+    EXPECT_EQ(panel.bars_text(), "3 bar(s) measured, last TG 24.0 ms");
+    panel.show_bars({});
+    EXPECT_TRUE(panel.time_gaps().isEmpty());
+}
+
 } // namespace
 } // namespace duet::ui::test

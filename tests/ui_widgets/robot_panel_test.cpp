@@ -36,26 +36,6 @@ std::array<robot::Joints, 3> poses() {
     return {robot::default_reference_pose(), robot::Joints::Zero(), twisted};
 }
 
-TEST(ArmChain, EndsWhereKinematicsPutsTheHand) {
-    const robot::RobotModel model = ur5();
-    robot::Kinematics kinematics(model);
-    const ArmChain chain(model);
-    for (const robot::Joints& q : poses()) {
-        const std::vector<Eigen::Vector3d> points = chain.points(q);
-        ASSERT_GE(points.size(), 7u); // the base and at least the six joints' segments
-        EXPECT_TRUE(points.front().isZero());
-        const Eigen::Vector3d hand = kinematics.hand(q).translation();
-        EXPECT_LT((points.back() - hand).norm(), 1e-9)
-            << points.back().transpose() << " vs " << hand.transpose();
-        const robot::Fingertips expected = kinematics.fingertips(q);
-        const robot::Fingertips tips = chain.fingertips(q);
-        for (std::size_t f = 0; f < tips.size(); ++f)
-            EXPECT_LT((tips[f] - expected[f]).norm(), 1e-9);
-        for (const Eigen::Vector3d& p : points)
-            EXPECT_LE(p.norm(), chain.reach() + 1e-9);
-    }
-}
-
 TEST(ArmView, DrawsTheHandWhereKinematicsPutsIt) {
     const robot::RobotModel model = ur5();
     robot::Kinematics kinematics(model);

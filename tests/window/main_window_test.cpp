@@ -141,6 +141,9 @@ TEST_F(MainWindowTest, AMelodyPlayedMovesTheChordLaneTheMetersAndThePianoRoll) {
     ASSERT_TRUE(
         eventually_shown([&] { return window.meter_panel()->time_gaps().size() >= 3; }, 60s))
         << "bars measured: " << window.meter_panel()->bars_text().toStdString();
+    // The chart follows the meter's own messages: each point at its bar's number, and bar 1 has
+    // no chord to measure.
+    EXPECT_GE(window.meter_panel()->time_gaps().front().x(), 2.0);
     EXPECT_NE(window.meter_panel()->si_text(), QStringLiteral("–"));
     EXPECT_NE(window.meter_panel()->mae_text(), QStringLiteral("–"));
     EXPECT_NE(window.meter_panel()->mean_abs_tg_text(), QStringLiteral("–"));

@@ -1,11 +1,9 @@
 # duet_ui_widgets: the rehearsal window's widgets (rack strips, chord lane, robot panel, meters).
 # They see each plugin through ControlSurface, an interface the application implements over its
-# plugin host; nothing here knows of JACK or LV2. The arm is drawn with the robot model's
-# orocos-kdl chain.
-find_package(orocos_kdl REQUIRED)
+# plugin host; nothing here knows of JACK or LV2. The arm is drawn through core/robot's
+# kinematics.
 
 add_library(duet_ui_widgets STATIC
-    arm_chain.cpp
     arm_view.cpp
     calibration_editor.cpp
     chord_lane.cpp
@@ -21,4 +19,4 @@ duet_unity_build(duet_ui_widgets)
 set_target_properties(duet_ui_widgets PROPERTIES AUTOMOC ON)
 target_include_directories(duet_ui_widgets PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/..")
 target_link_libraries(duet_ui_widgets PUBLIC duet_ui_plots duet_core Qt6::Widgets Qt6::Charts
-                      PRIVATE ${orocos_kdl_LIBRARIES} duet_warnings)
+                      PRIVATE duet_warnings)

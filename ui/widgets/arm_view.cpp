@@ -14,7 +14,8 @@ constexpr double kTitleRoom = 18.0; ///< pixels above each view for its title
 
 } // namespace
 
-ArmView::ArmView(const robot::RobotModel& model, QWidget* parent) : QWidget(parent), chain_(model) {
+ArmView::ArmView(const robot::RobotModel& model, QWidget* parent)
+    : QWidget(parent), kinematics_(model) {
     setObjectName(QStringLiteral("ArmView"));
     setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Expanding);
     update_points();
@@ -29,8 +30,8 @@ void ArmView::set_joints(const robot::Joints& q) {
 }
 
 void ArmView::update_points() {
-    points_ = chain_.points(q_);
-    fingertips_ = chain_.fingertips(q_);
+    points_ = kinematics_.segment_points(q_);
+    fingertips_ = kinematics_.fingertips(q_);
 }
 
 QRectF ArmView::side_view() const {
@@ -45,7 +46,7 @@ QRectF ArmView::top_view() const {
 
 double ArmView::scale() const {
     const QRectF view = side_view();
-    const double reach = std::max(chain_.reach(), 0.1);
+    const double reach = std::max(kinematics_.reach(), 0.1);
     return std::min(view.width(), view.height()) / (2.0 * reach * 1.05);
 }
 
@@ -71,7 +72,7 @@ void ArmView::paintEvent(QPaintEvent*) {
     };
     const View views[] = {{side_view(), tr("Side (x–z)"), &ArmView::side_point},
                           {top_view(), tr("Top (x–y)"), &ArmView::top_point}};
-    const double reach_pixels = chain_.reach() * scale();
+    const double reach_pixels = kinematics_.reach() * scale();
 
     for (const View& view : views) {
         painter.setPen(QPen(palette().mid().color(), 1.0));

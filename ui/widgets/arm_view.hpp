@@ -1,6 +1,6 @@
 #pragma once
 
-#include "widgets/arm_chain.hpp"
+#include "robot/kinematics.hpp"
 
 #include <QColor>
 #include <QPointF>
@@ -11,7 +11,8 @@
 namespace duet::ui {
 
 /// The arm seen from the side and from above, drawn from its six joint angles: the links as a
-/// polyline through the points of ArmChain (base to hand), a dot at every joint, the hand and its
+/// polyline through the points of its kinematic chain (robot::Kinematics::segment_points, base to
+/// hand), a dot at every joint, the hand and its
 /// three fingertips. The side view is the base frame's x–z plane (z up), the top view its x–y
 /// plane (y up), both centred on the base at one scale that fits the arm's full reach.
 class ArmView : public QWidget {
@@ -27,7 +28,7 @@ public:
     /// Shows the arm at `q` (rad, base first); repaints only when they changed.
     void set_joints(const robot::Joints& q);
     const robot::Joints& joints() const { return q_; }
-    /// The points drawn (ArmChain::points at joints()) and the fingertips, base frame, m.
+    /// The points drawn (Kinematics::segment_points at joints()) and the fingertips, base frame, m.
     const std::vector<Eigen::Vector3d>& points() const { return points_; }
     const robot::Fingertips& fingertips() const { return fingertips_; }
 
@@ -48,7 +49,7 @@ private:
     double scale() const; ///< pixels per metre
     void update_points();
 
-    ArmChain chain_;
+    robot::Kinematics kinematics_;
     robot::Joints q_ = robot::Joints::Zero();
     std::vector<Eigen::Vector3d> points_;
     robot::Fingertips fingertips_{};

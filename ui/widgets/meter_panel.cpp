@@ -151,15 +151,24 @@ void MeterPanel::show_values(const MeterValues& values) {
     bars_->setText(has(kLastTgValid) ? tr("%n bar(s) measured, last TG %1", nullptr, int(bars))
                                            .arg(milliseconds(values.last_tg))
                                      : tr("%n bar(s) measured", nullptr, int(bars)));
-    if (bars < last_bars_)
+    if (bars < last_bars_ && !from_messages_)
         clear(); // a new take
-    if (bars > last_bars_ && has(kLastTgValid)) {
+    if (bars > last_bars_ && has(kLastTgValid) && !from_messages_) {
         const QPointF point(double(bars), double(values.last_tg) * 1000.0);
         line_->append(point);
         points_->append(point);
         rescale();
     }
     last_bars_ = bars;
+}
+
+void MeterPanel::show_bars(const QList<QPointF>& bar_time_gaps) {
+    from_messages_ = true;
+    if (bar_time_gaps == points_->points())
+        return;
+    line_->replace(bar_time_gaps);
+    points_->replace(bar_time_gaps);
+    rescale();
 }
 
 void MeterPanel::clear() {

@@ -34,14 +34,13 @@ struct MeterValues {
 /// the meter has a value for them), and a chart of the time gap TG = t_human − t_partner (ms) of
 /// each measured bar, with a zero line.
 ///
-/// Fed from the meter plugin's output controls (symbols last_tg, mean_abs_tg, si, mae,
-/// bars_measured, valid) by refresh(), or directly by show_values(). The per-bar results the meter
-/// sends as atom objects on its notify port do not reach the widgets (the host drops non-MIDI atom
-/// output), so the chart is built from the controls: each time bars_measured grows it takes
-/// last_tg as the TG of measured bar number bars_measured. Its x axis therefore counts measured
-/// bars, not bar numbers (a bar the meter could not measure takes no place), and when two bars
-/// complete between two refreshes only the later is drawn. A bars_measured below the last starts
-/// a new take and clears the chart.
+/// The big numbers come from the meter plugin's output controls (symbols last_tg, mean_abs_tg, si,
+/// mae, bars_measured, valid), by refresh() or directly by show_values(). The chart shows the
+/// per-bar results the meter sends on its notify port, which the host hands on (show_bars()): one
+/// point per measured bar at its bar number, however many bars close between two refreshes. Until
+/// a host gives it bars (a host that does not hear the notify port), the chart is built from the
+/// controls instead: each time bars_measured grows it takes last_tg as the TG of measured bar
+/// number bars_measured, and a bars_measured below the last starts a new take and clears it.
 class MeterPanel : public QWidget {
     Q_OBJECT
 public:
@@ -65,8 +64,11 @@ public:
     /// Robot:keys_out)"); empty: not known.
     void set_partner(const QString& what);
     QString partner_text() const;
-    /// The chart's points: (measured bar, TG in ms).
+    /// The chart's points: (bar, TG in ms).
     QList<QPointF> time_gaps() const;
+    /// The meter's own results of the take so far, as it sent them: (bar number, TG in ms) of
+    /// each measured bar, in bar order. From the first call on the chart shows these.
+    void show_bars(const QList<QPointF>& bar_time_gaps);
     QChart* chart() const { return chart_; }
 
 public slots:
@@ -82,6 +84,7 @@ private:
     ControlSurface* surface_ = nullptr;
     Port last_tg_port_, mean_abs_tg_port_, si_port_, mae_port_, bars_port_, valid_port_;
     long last_bars_ = 0;
+    bool from_messages_ = false; ///< the chart follows show_bars()
 
     QLabel* si_ = nullptr;
     QLabel* mae_ = nullptr;

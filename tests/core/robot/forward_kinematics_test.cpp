@@ -81,5 +81,22 @@ TEST(ForwardKinematics, HandsDownPosePointsTheFingersAtTheFloor) {
     EXPECT_LT(h.linear().col(2).z(), -0.999);
 }
 
+// The points a window draws the arm through: the base origin, each segment's tip, the hand last,
+// where the chain puts it, and none beyond the stretched chain's reach. At the zero pose the arm
+// lies straight along −x (the DH table's a2 + a3 = 0.81725 m), so its reach is at least that.
+TEST(ForwardKinematics, TheDrawnChainEndsAtTheHandAndStaysWithinReach) {
+    Kinematics k(test::load_ur5("tool0"));
+    EXPECT_GT(k.reach(), 0.81725);
+    for (const Joints& q : {Joints(Joints::Zero()), joints(0.7, -1.2, 1.4, -2.0, 0.9, -0.5),
+                            test::hands_down_pose()}) {
+        const std::vector<Eigen::Vector3d> points = k.segment_points(q);
+        ASSERT_GE(points.size(), 7u); // the base and at least the six joints' segments
+        EXPECT_TRUE(points.front().isZero());
+        EXPECT_LT((points.back() - k.hand(q).translation()).norm(), 1e-12);
+        for (const Eigen::Vector3d& p : points)
+            EXPECT_LE(p.norm(), k.reach() + 1e-9);
+    }
+}
+
 } // namespace
 } // namespace duet::robot
