@@ -142,9 +142,10 @@ void Rehearsal::take_messages() {
                 }
             } else if (accompanist) {
                 if (auto report = report_reader_->read(e.event.frame, e.event.type,
-                                                       e.event.body.data(), size, problem))
+                                                       e.event.body.data(), size, problem)) {
                     accompanist_reports_.push_back(*report);
-                else
+                    ++accompanist_reports_taken_;
+                } else
                     say("accompanist: a report left out: " + problem);
             }
         }

@@ -168,6 +168,8 @@ public:
     const std::vector<plugins::accompanist::BarDecision>& accompanist_reports() const {
         return accompanist_reports_;
     }
+    /// How many of the accompanist's decisions have been taken since the session opened.
+    std::uint64_t accompanist_reports_taken() const { return accompanist_reports_taken_; }
     const ArmLink& arm_link() const { return arm_link_; }
     /// The real piano's MIDI output, measured as the partner in robot mode (the session's
     /// robot.piano_port); saved by capture().
@@ -209,6 +211,7 @@ private:
     std::uint64_t meter_messages_taken_ = 0;
     std::unique_ptr<plugins::meter::BarMessageReader> message_reader_;
     std::vector<plugins::accompanist::BarDecision> accompanist_reports_;
+    std::uint64_t accompanist_reports_taken_ = 0;
     std::unique_ptr<plugins::accompanist::BarReportReader> report_reader_;
     std::set<std::string> ignored_;
     std::vector<std::string> warnings_;

@@ -377,6 +377,7 @@ void MainWindow::bind() {
         return nullptr;
     };
     chord_lane_->set_surface(surface_of(r->accompanist()));
+    decisions_shown_ = r->accompanist_reports_taken();
     meter_panel_->set_surface(surface_of(r->meter()));
     meter_messages_read_ = r->meter_messages_taken();
     clear_meter();
@@ -677,6 +678,7 @@ void MainWindow::refresh_all() {
             strip->refresh();
         chord_lane_->refresh();
         rehearsal()->poll();
+        show_decision();
         meter_panel_->set_partner(partner_text(rehearsal()->arm_link().state()));
         meter_panel_->refresh();
         show_meter_bars();
@@ -802,6 +804,19 @@ bool MainWindow::on_save_as() {
         return false;
     }
     return true;
+}
+
+void MainWindow::show_decision() {
+    const auto& reports = rehearsal()->accompanist_reports();
+    if (rehearsal()->accompanist_reports_taken() == decisions_shown_ || reports.empty())
+        return;
+    decisions_shown_ = rehearsal()->accompanist_reports_taken();
+    const plugins::accompanist::BarDecision& d = reports.back();
+    std::vector<ui::ChordCandidate> candidates;
+    if (d.played)
+        for (std::size_t c = 0; c < d.probabilities.size(); ++c)
+            candidates.push_back({static_cast<float>(c), d.probabilities[c]});
+    chord_lane_->show_decision(static_cast<int>(d.number), std::move(candidates));
 }
 
 void MainWindow::clear_meter() {

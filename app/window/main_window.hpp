@@ -230,6 +230,9 @@ private:
     std::uint64_t meter_messages_read_ = 0;
     /// Reads the meter's new messages into the chart.
     void show_meter_bars();
+    /// Shows the accompanist's latest decision in the chord lane.
+    void show_decision();
+    std::uint64_t decisions_shown_ = 0; ///< the rehearsal's accompanist reports seen
     /// A new take on the chart: forgets the bars shown.
     void clear_meter();
     ui::PianoRollView* piano_roll_ = nullptr;

@@ -81,5 +81,20 @@ TEST(ChordLane, WithoutASurfaceShowsNothing) {
     EXPECT_EQ(lane.tempo(), "– BPM");
 }
 
+// The accompanist's decision as it reported it: the three likeliest of the model's seven, the
+// likeliest first, rounded to a percent; a bar that rests has none.
+TEST(ChordLane, ShowsTheLikeliestChordsOfTheLastDecision) {
+    ChordLane lane;
+    EXPECT_EQ(lane.candidates(), "");
+    const float p[] = {0.21f, 0.05f, 0.12f, 0.08f, 0.46f, 0.07f, 0.01f}; // C Dm Em F G Am Bdim
+    std::vector<ChordCandidate> all;
+    for (int c = 0; c < 7; ++c)
+        all.push_back({float(c), p[c]});
+    lane.show_decision(5, all);
+    EXPECT_EQ(lane.candidates(), "bar 5: G 46 % · C 21 % · Em 12 %");
+    lane.show_decision(6, {});
+    EXPECT_EQ(lane.candidates(), "bar 6: rests");
+}
+
 } // namespace
 } // namespace duet::ui::test

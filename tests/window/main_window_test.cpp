@@ -144,6 +144,9 @@ TEST_F(MainWindowTest, AMelodyPlayedMovesTheChordLaneTheMetersAndThePianoRoll) {
     // The chart follows the meter's own messages: each point at its bar's number, and bar 1 has
     // no chord to measure.
     EXPECT_GE(window.meter_panel()->time_gaps().front().x(), 2.0);
+    // The chord lane shows what the accompanist weighed for the bar it last decided.
+    EXPECT_TRUE(window.chord_lane()->candidates().startsWith("bar "))
+        << window.chord_lane()->candidates().toStdString();
     EXPECT_NE(window.meter_panel()->si_text(), QStringLiteral("–"));
     EXPECT_NE(window.meter_panel()->mae_text(), QStringLiteral("–"));
     EXPECT_NE(window.meter_panel()->mean_abs_tg_text(), QStringLiteral("–"));

@@ -80,11 +80,37 @@ ChordLane::ChordLane(QWidget* parent) : QWidget(parent) {
         lane->addWidget(cell);
     }
     column->addLayout(lane);
+    candidates_ = new QLabel(this);
+    candidates_->setObjectName(QStringLiteral("candidates"));
+    candidates_->setAlignment(Qt::AlignCenter);
+    candidates_->setToolTip(tr("The chords the model weighed for the bar last decided"));
+    column->addWidget(candidates_);
     show_values(ChordLaneValues{});
+}
+
+void ChordLane::show_decision(int bar, std::vector<ChordCandidate> candidates) {
+    std::stable_sort(candidates.begin(), candidates.end(),
+                     [](const ChordCandidate& a, const ChordCandidate& b) {
+                         return a.probability > b.probability;
+                     });
+    if (candidates.size() > kCandidates)
+        candidates.resize(kCandidates);
+    QStringList parts;
+    for (const ChordCandidate& c : candidates)
+        parts << QStringLiteral("%1 %2 %")
+                     .arg(chord_name(c.chord))
+                     .arg(std::lround(100.0 * double(c.probability)));
+    candidates_->setText(parts.isEmpty() ? tr("bar %1: rests").arg(bar)
+                                         : tr("bar %1: %2").arg(bar).arg(parts.join(" · ")));
+}
+
+QString ChordLane::candidates() const {
+    return candidates_->text();
 }
 
 void ChordLane::set_surface(ControlSurface* accompanist) {
     surface_ = accompanist;
+    candidates_->clear();
     chord_port_ = next_port_ = ck_port_ = bar_port_ = tempo_port_ = std::nullopt;
     played_.clear();
     if (surface_ != nullptr) {

@@ -25,6 +25,12 @@ struct ChordLaneValues {
     float tracked_tempo = 0.0f; ///< BPM
 };
 
+/// One chord the accompanist weighed for a bar, and the model's probability of it.
+struct ChordCandidate {
+    float chord = -1.0f; ///< class index (0 C … 6 Bdim)
+    float probability = 0.0f;
+};
+
 /// The accompanist at a glance: the current chord in big letters, the next one beside it, the
 /// consecutive keystrokes (CK) of the bar as dots, the bar number and the tracked tempo, and a
 /// lane of the chords of the last bars played. Fed from the accompanist's output controls
@@ -34,6 +40,8 @@ class ChordLane : public QWidget {
 public:
     /// Bars kept in the lane.
     static constexpr int kHistoryBars = 8;
+    /// Candidates shown per decision.
+    static constexpr std::size_t kCandidates = 3;
 
     explicit ChordLane(QWidget* parent = nullptr);
 
@@ -53,6 +61,9 @@ public:
     QString tempo() const;
     /// The lane, oldest first: "bar: chord" of the last bars (at most kHistoryBars).
     QStringList history() const;
+    /// The line under the chords: the last decision's bar and its most likely candidates
+    /// ("bar 5: G 46 % · C 21 % · Em 12 %"); empty before the first.
+    QString candidates() const;
 
 public slots:
     /// Reads the surface's outputs and shows them.
@@ -60,6 +71,9 @@ public slots:
     /// Shows `values`. A new bar number enters the lane with the chord shown for it; a bar number
     /// lower than the last starts a new phrase and clears the lane.
     void show_values(const ChordLaneValues& values);
+    /// Shows the accompanist's latest decision, as it reported it: its bar and the chords the
+    /// model weighed, the likeliest first (kCandidates of them at most; none: the bar rests).
+    void show_decision(int bar, std::vector<ChordCandidate> candidates);
 
 private:
     void show_history();
@@ -71,6 +85,7 @@ private:
     QLabel* strokes_ = nullptr;
     QLabel* bar_ = nullptr;
     QLabel* tempo_ = nullptr;
+    QLabel* candidates_ = nullptr;
     std::array<QLabel*, kHistoryBars> lane_{};
     struct Played {
         int bar = 0;
