@@ -816,7 +816,8 @@ void MainWindow::show_decision() {
     if (d.played)
         for (std::size_t c = 0; c < d.probabilities.size(); ++c)
             candidates.push_back({static_cast<float>(c), d.probabilities[c]});
-    chord_lane_->show_decision(static_cast<int>(d.number), std::move(candidates));
+    chord_lane_->show_decision(static_cast<int>(d.number), d.played ? float(d.chord) : -1.0f,
+                               std::move(candidates));
 }
 
 void MainWindow::clear_meter() {

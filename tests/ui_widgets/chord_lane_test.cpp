@@ -81,8 +81,9 @@ TEST(ChordLane, WithoutASurfaceShowsNothing) {
     EXPECT_EQ(lane.tempo(), "– BPM");
 }
 
-// The accompanist's decision as it reported it: the three likeliest of the model's seven, the
-// likeliest first, rounded to a percent; a bar that rests has none.
+// The accompanist's decision as it reported it: the chord chosen (here not the model's first: the
+// melody heard weighs in), and the three likeliest of the model's seven, the likeliest first,
+// rounded to a percent; a bar that rests.
 TEST(ChordLane, ShowsTheLikeliestChordsOfTheLastDecision) {
     ChordLane lane;
     EXPECT_EQ(lane.candidates(), "");
@@ -90,9 +91,9 @@ TEST(ChordLane, ShowsTheLikeliestChordsOfTheLastDecision) {
     std::vector<ChordCandidate> all;
     for (int c = 0; c < 7; ++c)
         all.push_back({float(c), p[c]});
-    lane.show_decision(5, all);
-    EXPECT_EQ(lane.candidates(), "bar 5: G 46 % · C 21 % · Em 12 %");
-    lane.show_decision(6, {});
+    lane.show_decision(5, 2.0f, all);
+    EXPECT_EQ(lane.candidates(), "bar 5: Em — the model: G 46 % · C 21 % · Em 12 %");
+    lane.show_decision(6, -1.0f, {});
     EXPECT_EQ(lane.candidates(), "bar 6: rests");
 }
 

@@ -88,7 +88,7 @@ ChordLane::ChordLane(QWidget* parent) : QWidget(parent) {
     show_values(ChordLaneValues{});
 }
 
-void ChordLane::show_decision(int bar, std::vector<ChordCandidate> candidates) {
+void ChordLane::show_decision(int bar, float chosen, std::vector<ChordCandidate> candidates) {
     std::stable_sort(candidates.begin(), candidates.end(),
                      [](const ChordCandidate& a, const ChordCandidate& b) {
                          return a.probability > b.probability;
@@ -100,8 +100,11 @@ void ChordLane::show_decision(int bar, std::vector<ChordCandidate> candidates) {
         parts << QStringLiteral("%1 %2 %")
                      .arg(chord_name(c.chord))
                      .arg(std::lround(100.0 * double(c.probability)));
-    candidates_->setText(parts.isEmpty() ? tr("bar %1: rests").arg(bar)
-                                         : tr("bar %1: %2").arg(bar).arg(parts.join(" · ")));
+    if (chosen < 0.0f)
+        candidates_->setText(tr("bar %1: rests").arg(bar));
+    else
+        candidates_->setText(
+            tr("bar %1: %2 — the model: %3").arg(bar).arg(chord_name(chosen), parts.join(" · ")));
 }
 
 QString ChordLane::candidates() const {

@@ -61,8 +61,9 @@ public:
     QString tempo() const;
     /// The lane, oldest first: "bar: chord" of the last bars (at most kHistoryBars).
     QStringList history() const;
-    /// The line under the chords: the last decision's bar and its most likely candidates
-    /// ("bar 5: G 46 % · C 21 % · Em 12 %"); empty before the first.
+    /// The line under the chords: the last decision's bar, the chord chosen and the model's most
+    /// likely candidates ("bar 5: G — the model: G 46 % · C 21 % · Em 12 %"; the chord chosen
+    /// weighs the melody heard too, so it may be another); empty before the first.
     QString candidates() const;
 
 public slots:
@@ -71,9 +72,9 @@ public slots:
     /// Shows `values`. A new bar number enters the lane with the chord shown for it; a bar number
     /// lower than the last starts a new phrase and clears the lane.
     void show_values(const ChordLaneValues& values);
-    /// Shows the accompanist's latest decision, as it reported it: its bar and the chords the
-    /// model weighed, the likeliest first (kCandidates of them at most; none: the bar rests).
-    void show_decision(int bar, std::vector<ChordCandidate> candidates);
+    /// Shows the accompanist's latest decision, as it reported it: its bar, the chord chosen
+    /// (-1: the bar rests) and the chords the model weighed (the kCandidates likeliest shown).
+    void show_decision(int bar, float chosen, std::vector<ChordCandidate> candidates);
 
 private:
     void show_history();

@@ -78,7 +78,7 @@ MeterPanel::MeterPanel(QWidget* parent) : QWidget(parent) {
 
     chart_ = new_styled_chart(tr("Time gap per measured bar (human − partner)"));
     chart_->legend()->hide();
-    bar_axis_ = new_value_axis(tr("measured bar"));
+    bar_axis_ = new_value_axis(tr("bar"));
     gap_axis_ = new_value_axis(tr("TG (ms)"));
     chart_->addAxis(bar_axis_, Qt::AlignBottom);
     chart_->addAxis(gap_axis_, Qt::AlignLeft);
