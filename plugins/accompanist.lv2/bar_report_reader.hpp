@@ -1,6 +1,7 @@
 #pragma once
 // Reading the accompanist's notify reports (accompanist_uris.hpp), for a host: what
 // BarReportWriter writes.
+#include "../common/aligned_atom.hpp"
 #include "accompanist_uris.hpp"
 
 #include <array>
@@ -51,10 +52,8 @@ public:
             problem = "an atom that is not an object";
             return std::nullopt;
         }
-        std::vector<std::uint64_t> aligned((sizeof(LV2_Atom) + size + 7) / 8);
-        auto* object = reinterpret_cast<LV2_Atom_Object*>(aligned.data());
-        object->atom = {size, type};
-        std::memcpy(&object->body, body, size);
+        const std::vector<std::uint64_t> aligned = aligned_atom(type, body, size);
+        const auto* object = aligned_atom_of<LV2_Atom_Object>(aligned);
         if (object->body.otype != bar_) {
             problem = "an object of unknown type";
             return std::nullopt;

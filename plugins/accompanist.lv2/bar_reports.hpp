@@ -1,6 +1,7 @@
 #pragma once
 
 #include "accompany/engine.hpp"
+#include "common/forge_sequence.hpp"
 
 #include <cstddef>
 #include <cstdint>
@@ -31,9 +32,7 @@ public:
 private:
     LV2_URID bar_, number_, played_, chord_, probabilities_, strokes_, tempo_, line_offset_,
         used_lstm_, atom_float_;
-    LV2_Atom_Forge forge_;
-    LV2_Atom_Forge_Frame sequence_frame_{};
-    bool open_ = false;
+    ForgeSequence out_;
 };
 
 } // namespace duet::plugins::accompanist

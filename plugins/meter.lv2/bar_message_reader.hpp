@@ -1,5 +1,6 @@
 #pragma once
 // Reading the meter's notify messages (meter_uris.hpp), for a host: what BarMessageWriter writes.
+#include "../common/aligned_atom.hpp"
 #include "meter_uris.hpp"
 
 #include <cstdint>
@@ -52,11 +53,8 @@ public:
             problem = "an atom that is not an object";
             return std::nullopt;
         }
-        // An aligned copy: a host's sequence may be only four-byte aligned.
-        std::vector<std::uint64_t> aligned((sizeof(LV2_Atom) + size + 7) / 8);
-        auto* object = reinterpret_cast<LV2_Atom_Object*>(aligned.data());
-        object->atom = {size, type};
-        std::memcpy(&object->body, body, size);
+        const std::vector<std::uint64_t> aligned = aligned_atom(type, body, size);
+        const auto* object = aligned_atom_of<LV2_Atom_Object>(aligned);
         BarMessage message;
         message.frame = frame;
         if (object->body.otype == reset_) {

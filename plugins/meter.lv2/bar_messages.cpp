@@ -15,27 +15,20 @@ MessageUrids::MessageUrids(const LV2_URID_Map& map)
       phase_difference(map.map(map.handle, uris::phaseDifference)),
       phase_locking(map.map(map.handle, uris::phaseLocking)) {}
 
-BarMessageWriter::BarMessageWriter(const LV2_URID_Map& map) : urids_(map) {
-    lv2_atom_forge_init(&forge_, const_cast<LV2_URID_Map*>(&map));
-}
+BarMessageWriter::BarMessageWriter(const LV2_URID_Map& map)
+    : urids_(map), out_(map), forge_(out_.forge()) {}
 
 void BarMessageWriter::begin(LV2_Atom_Sequence* port, std::int64_t frame) noexcept {
-    open_ = false;
     frame_ = frame;
-    if (port == nullptr || port->atom.size < sizeof(LV2_Atom_Sequence))
-        return;
-    lv2_atom_forge_set_buffer(&forge_, reinterpret_cast<std::uint8_t*>(port), port->atom.size);
-    open_ = lv2_atom_forge_sequence_head(&forge_, &sequence_frame_, 0) != 0;
+    out_.begin(port);
 }
 
 void BarMessageWriter::end() noexcept {
-    if (open_)
-        lv2_atom_forge_pop(&forge_, &sequence_frame_);
-    open_ = false;
+    out_.end();
 }
 
 bool BarMessageWriter::has_room(std::size_t bytes) const noexcept {
-    return open_ && forge_.size - forge_.offset >= bytes;
+    return out_.has_room(bytes);
 }
 
 bool BarMessageWriter::write_reset() noexcept {

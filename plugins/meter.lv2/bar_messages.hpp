@@ -1,5 +1,6 @@
 #pragma once
 
+#include "common/forge_sequence.hpp"
 #include "metrics/analyzer.hpp"
 
 #include <cstddef>
@@ -51,9 +52,8 @@ private:
     void write_metric(LV2_URID key, const metrics::Metric& metric) noexcept;
 
     MessageUrids urids_;
-    LV2_Atom_Forge forge_;
-    LV2_Atom_Forge_Frame sequence_frame_{};
-    bool open_ = false;
+    ForgeSequence out_;
+    LV2_Atom_Forge& forge_; ///< out_'s
     std::int64_t frame_ = 0;
 };
 
