@@ -11,7 +11,9 @@ find_package(PkgConfig REQUIRED)
 find_package(Qt6 QUIET COMPONENTS Widgets Charts Test)
 
 include(CMakeDependentOption)
-option(DUET_BUILD_TESTS "Build the tests" ON)
+# The tests need GoogleTest, which `./run test` installs and `./run demo` does not.
+find_package(GTest QUIET)
+cmake_dependent_option(DUET_BUILD_TESTS "Build the tests" ON "GTest_FOUND" OFF)
 option(DUET_BUILD_BENCHMARKS "Build the benchmarks" ON)
 cmake_dependent_option(DUET_BUILD_GUI "Build the Qt user interface" ON "Qt6_FOUND" OFF)
 find_package(Torch QUIET GLOBAL)
