@@ -19,4 +19,4 @@ duet_unity_build(duet_ui_widgets)
 set_target_properties(duet_ui_widgets PROPERTIES AUTOMOC ON)
 target_include_directories(duet_ui_widgets PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/..")
 target_link_libraries(duet_ui_widgets PUBLIC duet_ui_plots duet_core Qt6::Widgets Qt6::Charts
-                      PRIVATE duet_warnings)
+                      PRIVATE duet_plugin_vocabulary duet_warnings)

@@ -1,5 +1,6 @@
 #include "widgets/chord_lane.hpp"
 
+#include "accompanist.lv2/accompanist_uris.hpp"
 #include "music/chord.hpp"
 
 #include <QFont>
@@ -14,12 +15,12 @@ namespace duet::ui {
 
 namespace {
 
-// The accompanist's output symbols (plugins/accompanist.lv2/accompanist_uris.hpp).
-constexpr const char* kChord = "chord";
-constexpr const char* kNextChord = "next_chord";
-constexpr const char* kCk = "ck";
-constexpr const char* kBar = "bar";
-constexpr const char* kTrackedTempo = "tracked_tempo";
+// The accompanist's output symbols (its vocabulary).
+constexpr const char* kChord = plugins::accompanist::symbols::chord;
+constexpr const char* kNextChord = plugins::accompanist::symbols::next_chord;
+constexpr const char* kCk = plugins::accompanist::symbols::ck;
+constexpr const char* kBar = plugins::accompanist::symbols::bar;
+constexpr const char* kTrackedTempo = plugins::accompanist::symbols::tracked_tempo;
 
 std::optional<std::uint32_t> index_of(const ControlSurface& surface, const char* symbol) {
     const ControlPort* port = surface.find(symbol);

@@ -1,5 +1,7 @@
 #include "widgets/emergency_stop_button.hpp"
 
+#include "robot.lv2/robot_uris.hpp"
+
 #include <QFont>
 #include <QShortcut>
 
@@ -7,7 +9,7 @@ namespace duet::ui {
 
 namespace {
 
-constexpr const char* kEmergencyStop = "emergency_stop"; // the robot plugin's port symbol
+constexpr const char* kEmergencyStop = plugins::robot::symbols::emergency_stop;
 
 } // namespace
 

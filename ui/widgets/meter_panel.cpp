@@ -1,5 +1,6 @@
 #include "widgets/meter_panel.hpp"
 
+#include "meter.lv2/meter_uris.hpp"
 #include "plots/plot_style.hpp"
 
 #include <QChart>
@@ -20,13 +21,18 @@ namespace duet::ui {
 
 namespace {
 
-// The meter plugin's output symbols (plugins/meter.lv2/meter_uris.hpp).
-constexpr const char* kLastTg = "last_tg";
-constexpr const char* kMeanAbsTg = "mean_abs_tg";
-constexpr const char* kSi = "si";
-constexpr const char* kMae = "mae";
-constexpr const char* kBarsMeasured = "bars_measured";
-constexpr const char* kValid = "valid";
+// The meter plugin's output symbols (its vocabulary).
+constexpr const char* kLastTg = plugins::meter::symbols::last_tg;
+constexpr const char* kMeanAbsTg = plugins::meter::symbols::mean_abs_tg;
+constexpr const char* kSi = plugins::meter::symbols::si;
+constexpr const char* kMae = plugins::meter::symbols::mae;
+constexpr const char* kBarsMeasured = plugins::meter::symbols::bars_measured;
+constexpr const char* kValid = plugins::meter::symbols::valid;
+static_assert(MeterPanel::kLastTgValid == plugins::meter::valid_bits::last_tg &&
+                  MeterPanel::kMeanAbsTgValid == plugins::meter::valid_bits::mean_abs_tg &&
+                  MeterPanel::kSiValid == plugins::meter::valid_bits::si &&
+                  MeterPanel::kMaeValid == plugins::meter::valid_bits::mae,
+              "the panel reads the meter's valid bits");
 
 /// Bars the chart shows at least, so that its first points do not fill it.
 constexpr double kMinimumBars = 16.0;

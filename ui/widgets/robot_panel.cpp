@@ -1,5 +1,6 @@
 #include "widgets/robot_panel.hpp"
 
+#include "robot.lv2/robot_uris.hpp"
 #include "widgets/arm_view.hpp"
 #include "widgets/emergency_stop_button.hpp"
 
@@ -20,12 +21,12 @@ namespace duet::ui {
 
 namespace {
 
-// The robot plugin's port symbols and values (plugins/robot.lv2/robot_uris.hpp).
-constexpr const char* kMode = "mode";
-constexpr const char* kReset = "reset";
-constexpr const char* kStatus = "status";
-constexpr const char* kLead = "lead";
-constexpr const char* kLateCues = "late_cues";
+// The robot plugin's port symbols (its vocabulary).
+constexpr const char* kMode = plugins::robot::symbols::mode;
+constexpr const char* kReset = plugins::robot::symbols::reset;
+constexpr const char* kStatus = plugins::robot::symbols::status;
+constexpr const char* kLead = plugins::robot::symbols::lead;
+constexpr const char* kLateCues = plugins::robot::symbols::late_cues;
 constexpr std::array<const char*, robot::kJointCount> kJoints = {"joint_1", "joint_2", "joint_3",
                                                                  "joint_4", "joint_5", "joint_6"};
 /// Names of the status values 0 … 7, when the port has no scale points.
