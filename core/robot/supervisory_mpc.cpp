@@ -1,5 +1,7 @@
 #include "robot/supervisory_mpc.hpp"
 
+#include "robot/box_qp.hpp"
+
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
@@ -62,19 +64,24 @@ struct SupervisoryMpc::Problem {
     Eigen::VectorXd warm;                           // the last solution, shifted by a step
     Eigen::Matrix<double, 6, Eigen::Dynamic> delta; // x*_k − x_0, k = 1 … N
     std::vector<char> pinned;                       // (step, finger, axis) held at the box
+    Eigen::VectorXd lower, upper, scale;            // the box constraints, the variables' scale
+    Eigen::VectorXd qz;                             // Q z, for the cost
+    BoxQp qp;
+    explicit Problem(int size) : qp(size) {}
+    // MpcSolver::QuickQp
     alglib::minqpstate state;
     alglib::minqpreport report;
     alglib::real_2d_array qa;
-    alglib::real_1d_array ba, lower, upper, start, za, scale;
+    alglib::real_1d_array ba, lo, hi, start, za, sa;
 };
 
 SupervisoryMpc::SupervisoryMpc(const RobotModel& model, const MpcSettings& settings)
     : settings_(settings), kinematics_(model) {
     if (const auto why = settings.problem())
         throw std::invalid_argument("robot::SupervisoryMpc: " + *why);
-    problem_ = std::make_unique<Problem>();
-    Problem& p = *problem_;
     const int n = kJointCount * settings.horizon;
+    problem_ = std::make_unique<Problem>(n);
+    Problem& p = *problem_;
     p.n = n;
     p.q.setZero(n, n);
     p.b.setZero(n);
@@ -82,18 +89,26 @@ SupervisoryMpc::SupervisoryMpc(const RobotModel& model, const MpcSettings& setti
     p.warm.setZero(n);
     p.delta.setZero(6, settings.horizon);
     p.pinned.assign(static_cast<std::size_t>(settings.horizon * kFingerCount * 3), 0);
-    p.qa.setlength(n, n);
-    p.ba.setlength(n);
-    p.lower.setlength(n);
-    p.upper.setlength(n);
-    p.start.setlength(n);
-    p.za.setlength(n);
-    p.scale.setlength(n);
+    p.lower.setZero(n);
+    p.upper.setZero(n);
+    p.scale.setZero(n);
+    p.qz.setZero(n);
     for (int i = 0; i < n; ++i)
-        p.scale[i] = settings.max_velocity(i % kJointCount);
-    alglib::minqpcreate(n, p.state);
-    alglib::minqpsetscale(p.state, p.scale);
-    alglib::minqpsetalgoquickqp(p.state, 1e-12, 0.0, 0.0, 100, true);
+        p.scale(i) = settings.max_velocity(i % kJointCount);
+    if (settings.solver == MpcSolver::QuickQp) {
+        p.qa.setlength(n, n);
+        p.ba.setlength(n);
+        p.lo.setlength(n);
+        p.hi.setlength(n);
+        p.start.setlength(n);
+        p.za.setlength(n);
+        p.sa.setlength(n);
+        for (int i = 0; i < n; ++i)
+            p.sa[i] = p.scale(i);
+        alglib::minqpcreate(n, p.state);
+        alglib::minqpsetscale(p.state, p.sa);
+        alglib::minqpsetalgoquickqp(p.state, 1e-12, 0.0, 0.0, 100, true);
+    }
     result_.velocity.setZero();
     result_.next.setZero();
 }
@@ -189,9 +204,9 @@ const MpcResult& SupervisoryMpc::solve(const Joints& q, const Joints& previous_v
                         std::clamp(previous_velocity(i), -s.max_velocity(i), s.max_velocity(i));
             }
             const int v = k * kJointCount + i;
-            p.lower[v] = lo;
-            p.upper[v] = hi;
-            p.start[v] = std::clamp(p.warm(v), lo, hi);
+            p.lower(v) = lo;
+            p.upper(v) = hi;
+            p.z(v) = std::clamp(p.warm(v), lo, hi);
         }
 
     // The fingertips in the box frame, and their rows: y_{k,f} = y0_f + B_f Σ_{j<k} v_j.
@@ -211,21 +226,30 @@ const MpcResult& SupervisoryMpc::solve(const Joints& q, const Joints& previous_v
 
     try {
         for (int round = 0;; ++round) {
-            for (int i = 0; i < n; ++i) {
-                p.ba[i] = p.b(i);
-                for (int j = 0; j < n; ++j)
-                    p.qa[i][j] = p.q(i, j);
+            // Each round starts from the last one's solution (the first from the warm start).
+            if (s.solver == MpcSolver::ActiveSet) {
+                if (p.qp.solve(p.q, p.b, p.lower, p.upper, p.scale, p.z) == BoxQp::Status::Failed)
+                    return r;
+            } else {
+                for (int i = 0; i < n; ++i) {
+                    p.ba[i] = p.b(i);
+                    p.lo[i] = p.lower(i);
+                    p.hi[i] = p.upper(i);
+                    p.start[i] = p.z(i);
+                    for (int j = 0; j < n; ++j)
+                        p.qa[i][j] = p.q(i, j);
+                }
+                alglib::minqpsetquadraticterm(p.state, p.qa, true);
+                alglib::minqpsetlinearterm(p.state, p.ba);
+                alglib::minqpsetbc(p.state, p.lo, p.hi);
+                alglib::minqpsetstartingpoint(p.state, p.start);
+                alglib::minqpoptimize(p.state);
+                alglib::minqpresultsbuf(p.state, p.za, p.report);
+                if (p.report.terminationtype <= 0)
+                    return r;
+                for (int i = 0; i < n; ++i)
+                    p.z(i) = p.za[i];
             }
-            alglib::minqpsetquadraticterm(p.state, p.qa, true);
-            alglib::minqpsetlinearterm(p.state, p.ba);
-            alglib::minqpsetbc(p.state, p.lower, p.upper);
-            alglib::minqpsetstartingpoint(p.state, p.start);
-            alglib::minqpoptimize(p.state);
-            alglib::minqpresultsbuf(p.state, p.za, p.report);
-            if (p.report.terminationtype <= 0)
-                return r;
-            for (int i = 0; i < n; ++i)
-                p.z(i) = p.za[i];
             if (round == kMaxResolves)
                 break;
             // Pin every predicted fingertip coordinate that left the box (less the margin).
@@ -264,14 +288,13 @@ const MpcResult& SupervisoryMpc::solve(const Joints& q, const Joints& previous_v
             if (!added)
                 break;
             ++r.resolves;
-            for (int i = 0; i < n; ++i)
-                p.start[i] = p.z(i);
         }
     } catch (...) {
         return r;
     }
 
-    r.cost = 0.5 * p.z.dot(p.q * p.z) + p.b.dot(p.z) + constant;
+    p.qz.noalias() = p.q * p.z;
+    r.cost = 0.5 * p.z.dot(p.qz) + p.b.dot(p.z) + constant;
     // Warm start for the next cycle: the plan shifted by a step, its last step repeated.
     p.warm.head(n - kJointCount) = p.z.tail(n - kJointCount);
     p.warm.tail<kJointCount>() = p.z.tail<kJointCount>();

@@ -23,6 +23,12 @@ namespace duet::robot {
 /// cost: with the acceleration bounded on the first step only (QuickQP takes boxes, and the later
 /// steps' accelerations are differences), a plan that assumes it can change speed at will from
 /// step 2 on oscillates after a speed bound saturates; the term makes it plan within reach.
+/// How the MPC solves its QP.
+enum class MpcSolver : std::uint8_t {
+    ActiveSet, ///< BoxQp (box_qp.hpp), Duet's dense active-set solver: the default
+    QuickQp, ///< ALGLIB's QuickQP, as the MPC was first solved: the reference it is tested against
+};
+
 struct MpcSettings {
     int horizon = 10;                   ///< N
     double step = 0.008;                ///< dt, s (the servo period)
@@ -36,6 +42,7 @@ struct MpcSettings {
     Eigen::Vector3d box_min = Eigen::Vector3d::Zero();
     Eigen::Vector3d box_max = Eigen::Vector3d::Zero();
     double box_margin = 0.0005; ///< m the planned fingertips keep inside the box
+    MpcSolver solver = MpcSolver::ActiveSet;
 
     /// Why the MPC cannot use these settings (horizon outside 1..50, a step outside 0.5..20 ms,
     /// w1, w2 not positive or w3 negative, a bound not finite or not positive, an empty box);
@@ -57,16 +64,18 @@ struct MpcResult {
     double first_step_scale = 1.0;    ///< < 1 when v_0 was shortened to keep the box by FK
 };
 
-/// The supervisory MPC, solved each control cycle as a dense QP in the 6N velocities with ALGLIB's
-/// QuickQP. QuickQP takes box constraints only: the speed (and first-step acceleration) bounds
-/// are its boxes; the workspace box enters by an active set of quadratic penalties, each pinning a
-/// predicted fingertip coordinate that left the box (less the margin) to the box's face, re-solved
-/// at most `kMaxResolves` times; finally v_0 is shortened (halving, down to zero) until every
-/// fingertip at q + v_0 dt is inside the box by forward kinematics. The solver's state and every
-/// matrix are allocated once, at construction; ALGLIB still allocates now and then inside a solve
-/// (14 blocks in 100 solves after the first, none in 100 with the workspace rows active; counted
-/// with an interposed malloc, docs/robot-motion.md), so like inverse kinematics the MPC belongs on
-/// the robot's control thread, not an audio thread. noexcept: a solver error gives ok = false.
+/// The supervisory MPC, solved each control cycle as a dense QP in the 6N velocities with box
+/// constraints, by BoxQp (box_qp.hpp; MpcSettings::solver can choose ALGLIB's QuickQP, the solver
+/// it had first, which gives the same answers about five times slower). The speed (and first-step
+/// acceleration) bounds are the QP's boxes; the workspace box enters by an active set of quadratic
+/// penalties, each pinning a predicted fingertip coordinate that left the box (less the margin) to
+/// the box's face, re-solved at most `kMaxResolves` times, each round from the last one's solution;
+/// finally v_0 is shortened (halving, down to zero) until every fingertip at q + v_0 dt is inside
+/// the box by forward kinematics. The solver's state and every matrix are allocated once, at
+/// construction (ALGLIB's QuickQP still allocates now and then inside a solve: 14 blocks in 100
+/// solves after the first, counted with an interposed malloc, docs/robot-motion.md); the MPC
+/// belongs on the robot's control thread, not an audio thread. noexcept: a solver error gives
+/// ok = false.
 class SupervisoryMpc {
 public:
     static constexpr int kMaxResolves = 3;
