@@ -2,6 +2,7 @@
 
 #include "robot/kdl_pose.hpp"
 
+#include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
 #include <kdl/chain.hpp>
@@ -11,6 +12,7 @@
 #include <kdl/frames.hpp>
 #include <kdl/jacobian.hpp>
 #include <kdl/jntarray.hpp>
+#include <limits>
 
 namespace duet::robot {
 namespace {
@@ -104,6 +106,53 @@ Eigen::Matrix<double, 3, kJointCount> Kinematics::fingertip_jacobian(const Joint
     return j.topRows<3>() - r_cross * j.bottomRows<3>();
 }
 
+bool Kinematics::newton(const Pose& target, Joints& q, int& iterations) noexcept {
+    // Weighted as LMA weighs: e = L [p* − p; rotation vector of R* Rᵀ], J_L = L J (the geometric
+    // Jacobian: the hand origin's velocity and the angular velocity, base axes), and each step
+    // solves J_L dq = e (least squares with a negligible damping, for rank deficiency).
+    const Eigen::Matrix<double, 6, 1> weights = ik_weights();
+    double last = std::numeric_limits<double>::infinity();
+    for (iterations = 0; iterations <= options_.newton_iterations; ++iterations) {
+        const Pose h = hand(q);
+        Eigen::Matrix<double, 6, 1> e;
+        e.head<3>() = target.translation() - h.translation();
+        const Eigen::AngleAxisd turn(target.linear() * h.linear().transpose());
+        e.tail<3>() = turn.angle() * turn.axis();
+        if (e.head<3>().norm() <= 1e-10 && e.tail<3>().norm() <= 1e-10)
+            return true;
+        e.array() *= weights.array();
+        const double norm = e.norm();
+        if (!(norm <= 0.5 * last) || iterations == options_.newton_iterations)
+            return false; // not converging fast: LMA's job
+        last = norm;
+        const Jacobian j = weights.asDiagonal() * jacobian(q);
+        Eigen::Matrix<double, 6, 6> normal = j.transpose() * j;
+        normal.diagonal().array() += 1e-14;
+        const Joints step = normal.ldlt().solve(j.transpose() * e);
+        if (!step.allFinite() || step.cwiseAbs().maxCoeff() > 0.5)
+            return false;
+        q += step;
+    }
+    return false;
+}
+
+void Kinematics::classify(const Pose& target, IkResult& result) noexcept {
+    const Pose reached = hand(result.q);
+    result.position_error = (reached.translation() - target.translation()).norm();
+    result.rotation_error = rotation_angle(reached.linear(), target.linear());
+    if (!result.q.allFinite() || !(result.position_error <= options_.position_tolerance) ||
+        !(result.rotation_error <= options_.rotation_tolerance)) {
+        result.status = IkStatus::NotConverged;
+        return;
+    }
+    const JointLimits& l = model_.limits();
+    if ((result.q.array() < l.lower.array()).any() || (result.q.array() > l.upper.array()).any()) {
+        result.status = IkStatus::OutsideLimits;
+        return;
+    }
+    result.status = IkStatus::Converged;
+}
+
 IkResult Kinematics::inverse(const Pose& target, const Joints& seed) noexcept {
     IkResult result;
     result.q = seed;
@@ -111,25 +160,24 @@ IkResult Kinematics::inverse(const Pose& target, const Joints& seed) noexcept {
         result.status = IkStatus::NotFinite;
         return result;
     }
+    if (options_.newton_iterations > 0) {
+        Joints q = seed;
+        int iterations = 0;
+        if (newton(target, q, iterations)) {
+            result.q = q;
+            result.iterations = iterations;
+            classify(target, result);
+            if (result.ok())
+                return result;
+            result.q = seed;
+        }
+    }
     solvers_->load(seed);
     solvers_->ik.CartToJnt(solvers_->q, to_frame(target), solvers_->q_out);
     result.iterations = solvers_->ik.lastNrOfIter;
     for (int i = 0; i < kJointCount; ++i)
         result.q(i) = solvers_->q_out(static_cast<unsigned>(i));
-    const Pose reached = hand(result.q);
-    result.position_error = (reached.translation() - target.translation()).norm();
-    result.rotation_error = rotation_angle(reached.linear(), target.linear());
-    if (!result.q.allFinite() || !(result.position_error <= options_.position_tolerance) ||
-        !(result.rotation_error <= options_.rotation_tolerance)) {
-        result.status = IkStatus::NotConverged;
-        return result;
-    }
-    const JointLimits& l = model_.limits();
-    if ((result.q.array() < l.lower.array()).any() || (result.q.array() > l.upper.array()).any()) {
-        result.status = IkStatus::OutsideLimits;
-        return result;
-    }
-    result.status = IkStatus::Converged;
+    classify(target, result);
     return result;
 }
 

@@ -34,6 +34,12 @@ public:
         double position_tolerance = 1e-6; ///< m
         double rotation_tolerance = 1e-6; ///< rad
         int max_iterations = 500;
+        /// Try Gauss–Newton steps from the seed first (at most `newton_iterations`, each at least
+        /// halving the weighted error, to 1e-10 m and rad): for a target near the seed, as the
+        /// control cycle's is, that is the solution KDL's LMA finds (to 1e-9 rad), in a twentieth
+        /// of its time. Whenever they do not reach a converged solution inside the joint limits,
+        /// LMA solves from the seed as without them, so the other outcomes are LMA's. 0: LMA only.
+        int newton_iterations = 0;
     };
 
     explicit Kinematics(const RobotModel& model);
@@ -60,6 +66,8 @@ public:
 
 private:
     struct Solvers;
+    bool newton(const Pose& target, Joints& q, int& iterations) noexcept;
+    void classify(const Pose& target, IkResult& result) noexcept;
     RobotModel model_;
     IkOptions options_;
     std::unique_ptr<Solvers> solvers_;

@@ -16,7 +16,14 @@ MpcSettings mpc_for(const SafetyLimits& limits, const ControllerSettings& s) {
     m.tracking_weight = s.tracking_weight;
     m.effort_weight = s.effort_weight;
     m.acceleration_weight = s.acceleration_weight;
+    m.solver = s.mpc_solver;
     return m;
+}
+
+Kinematics::IkOptions ik_for(const ControllerSettings& s) {
+    Kinematics::IkOptions o;
+    o.newton_iterations = s.ik_newton_iterations;
+    return o;
 }
 
 PlannerTiming timing_for(const RobotModel& model, const Keyboard& keyboard,
@@ -43,7 +50,7 @@ Joints chord_hover_pose(Kinematics& kinematics, const Keyboard& keyboard, music:
 RobotController::RobotController(const RobotModel& model, const Keyboard& keyboard,
                                  const ControllerSettings& settings, const Joints& start,
                                  music::Chord start_chord)
-    : settings_(settings), profile_(settings.oscillator), kinematics_(model),
+    : settings_(settings), profile_(settings.oscillator), kinematics_(model, ik_for(settings)),
       planner_(keyboard, profile_, settings.stroke, timing_for(model, keyboard, settings),
                start_chord),
       mpc_(model, mpc_for(limits_for(model, keyboard, settings), settings)),

@@ -19,11 +19,15 @@ struct ControllerSettings {
     StrokeSettings stroke;
     MatsuokaParameters oscillator;
     SwitchLimits switching;
-    int horizon = 10;                   ///< MPC steps of one period each
-    double tracking_weight = 1.0;       ///< MPC w1
-    double effort_weight = 1e-10;       ///< MPC w2
-    double acceleration_weight = 1e-10; ///< MPC w3
-    ServoSettings servo;                ///< the arm's servoj settings (period taken from `period`)
+    int horizon = 10;                            ///< MPC steps of one period each
+    double tracking_weight = 1.0;                ///< MPC w1
+    double effort_weight = 1e-10;                ///< MPC w2
+    double acceleration_weight = 1e-10;          ///< MPC w3
+    MpcSolver mpc_solver = MpcSolver::ActiveSet; ///< the MPC's QP solver
+    /// Gauss–Newton steps the cycle's IK tries before KDL's LMA (Kinematics::IkOptions; 0: LMA
+    /// only): its target, the reference one period ahead, is close to its seed, the last command.
+    int ik_newton_iterations = 8;
+    ServoSettings servo; ///< the arm's servoj settings (period taken from `period`)
     /// s from a stroke's start to its note: nullopt measures it once at construction, by running
     /// a stroke through this controller and a SimulatedArm with `servo`.
     std::optional<double> stroke_lead;
@@ -48,8 +52,10 @@ Joints chord_hover_pose(Kinematics& kinematics, const Keyboard& keyboard, music:
 /// reference over the MPC's horizon → inverse kinematics of its first step, seeded from the last
 /// command (a reference the arm cannot reach trips the limiter) → the supervisory MPC from the
 /// last command and velocity → q + v_0 T → the safety limiter → the servo target. Cues go to the
-/// planner whenever they arrive. IK and the MPC allocate (KDL's and ALGLIB's own buffers), so the
-/// cycle runs on the robot's control thread; it never throws, locks or does I/O.
+/// planner whenever they arrive. The cycle did not allocate in the benchmark's take (19,900 cycles
+/// after the first 100, counted with an interposed malloc), but KDL's LMA does when it takes over
+/// the IK (about 37 blocks a call), as ALGLIB's QuickQP does when chosen, so the cycle runs on the
+/// robot's control thread; it never throws, locks or does I/O.
 class RobotController {
 public:
     /// Starts at `start` (the limiter holds it) with the hand's reference over `start_chord`.
