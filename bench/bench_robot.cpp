@@ -1,7 +1,8 @@
 // The robot's per-period work at 500 Hz (e-Series): forward kinematics, inverse kinematics seeded
-// from the last pose, the safety limiter, one supervisory MPC solve, and the whole control cycle
-// (RobotController: planner → IK → MPC → limiter, with cues, strokes and chord switches). The
-// cycle benchmark reports its median and 99th percentile as counters.
+// from the last pose (KDL's LMA, and Gauss–Newton steps first as the control cycle runs it), the
+// safety limiter, one supervisory MPC solve (on BoxQp, and on ALGLIB's QuickQP as it was), and
+// the whole control cycle (RobotController: planner → IK → MPC → limiter, with cues, strokes and
+// chord switches). The cycle benchmark reports its median and 99th percentile as counters.
 #include "robot/chord_switch.hpp"
 #include "robot/keyboard.hpp"
 #include "robot/kinematics.hpp"
@@ -58,14 +59,18 @@ void BM_Fingertips(benchmark::State& state) {
 BENCHMARK(BM_Fingertips);
 
 void BM_InverseKinematicsSmallMove(benchmark::State& state) {
+    // Argument 0: KDL's LMA only; otherwise that many Gauss–Newton steps first (the cycle's 8).
     World w;
+    Kinematics::IkOptions options;
+    options.newton_iterations = static_cast<int>(state.range(0));
+    Kinematics kinematics(w.model, options);
     const Joints q = w.hover(duet::music::Chord::C);
-    Pose target = w.kinematics.hand(q);
+    Pose target = kinematics.hand(q);
     target.translation().x() += 0.0005; // a period's worth of motion at 0.25 m/s
     for (auto _ : state)
-        benchmark::DoNotOptimize(w.kinematics.inverse(target, q));
+        benchmark::DoNotOptimize(kinematics.inverse(target, q));
 }
-BENCHMARK(BM_InverseKinematicsSmallMove);
+BENCHMARK(BM_InverseKinematicsSmallMove)->Arg(0)->Arg(8);
 
 void BM_SafetyLimiterCommand(benchmark::State& state) {
     World w;
@@ -109,10 +114,13 @@ BENCHMARK(BM_SafetyLimiterMoving);
 
 void BM_SupervisoryMpcSolve(benchmark::State& state) {
     // One QP (horizon 10, 60 velocities) tracking a reference moving 0.1 m/s along the keyboard.
+    // Argument 0: BoxQp, 1: ALGLIB's QuickQP.
     World w;
     constexpr double period = 0.002;
     const SafetyLimits limits = rehearsal_limits(w.model, w.keyboard, period);
-    SupervisoryMpc mpc(w.model, mpc_settings(limits));
+    MpcSettings settings = mpc_settings(limits);
+    settings.solver = state.range(0) == 0 ? MpcSolver::ActiveSet : MpcSolver::QuickQp;
+    SupervisoryMpc mpc(w.model, settings);
     const Joints q = w.hover(duet::music::Chord::C);
     std::vector<Pose> refs(10, w.kinematics.hand(q));
     const Eigen::Vector3d along = w.keyboard.frame().linear().col(0);
@@ -121,7 +129,7 @@ void BM_SupervisoryMpcSolve(benchmark::State& state) {
     for (auto _ : state)
         benchmark::DoNotOptimize(mpc.solve(q, Joints::Zero(), refs));
 }
-BENCHMARK(BM_SupervisoryMpcSolve);
+BENCHMARK(BM_SupervisoryMpcSolve)->Arg(0)->Arg(1);
 
 void BM_ControlCycle(benchmark::State& state) {
     // The whole cycle at 500 Hz: planner (cues, strokes, chord switches) → IK → MPC → limiter. A
