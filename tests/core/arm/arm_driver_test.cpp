@@ -214,6 +214,66 @@ TEST_F(ArmDriverTest, AProtectiveStopWaitsForAResetThatUnlocksItThroughTheDashbo
     EXPECT_EQ(driver->status().connections, 1u); // the same connection, a new program
 }
 
+TEST_F(ArmDriverTest, AProgramStoppedOnTheControllerIsAFaultUntilAResetRestartsIt) {
+    LoopbackController controller(world.model, world.keyboard, world.start);
+    ArmDriverSettings settings = lenient(ArmMode::Robot);
+    settings.link.address = controller.address();
+    auto driver = make(settings);
+    ASSERT_TRUE(running(*driver)) << log();
+    controller.stop_program();
+    ASSERT_TRUE(eventually([&] { return driver->status().state == LinkState::Fault; })) << log();
+    EXPECT_THAT(driver->message(), HasSubstr("the control program stopped on the controller"));
+    // Nothing goes to the arm, cues are refused, and it waits to be told.
+    const std::uint64_t sent = driver->status().targets_sent;
+    const std::uint64_t dropped = driver->status().cues_dropped;
+    driver->post_cue({music::Chord::C, driver->now() + 2.0});
+    EXPECT_TRUE(eventually([&] { return driver->status().cues_dropped == dropped + 1; }));
+    std::this_thread::sleep_for(200ms);
+    EXPECT_EQ(driver->status().state, LinkState::Fault);
+    EXPECT_EQ(driver->status().targets_sent, sent);
+    EXPECT_EQ(controller.status().last_stop, "stopped on the teach pendant");
+    const std::uint64_t started = controller.status().programs_started;
+    driver->request_reset();
+    ASSERT_TRUE(running(*driver)) << log();
+    EXPECT_THAT(driver->message(), HasSubstr("running again"));
+    EXPECT_GT(controller.status().programs_started, started);
+    EXPECT_EQ(driver->status().connections, 1u); // the same connection, a new program
+    EXPECT_TRUE(eventually([&] { return driver->status().targets_sent > sent + 50; })) << log();
+}
+
+TEST_F(ArmDriverTest, TheEmergencyStopWhileDisconnectedHoldsOffTheAttemptsUntilReleased) {
+    ControllerAddress address;
+    {
+        LoopbackController gone(world.model, world.keyboard, world.start);
+        address = gone.address();
+    }
+    ArmDriverSettings settings = lenient(ArmMode::Robot);
+    settings.link.address = address;
+    settings.auto_reconnect = false;
+    auto driver = make(settings);
+    ASSERT_TRUE(eventually([&] { return driver->status().state == LinkState::Disconnected; }))
+        << log();
+    driver->set_emergency_stop(true);
+    ASSERT_TRUE(eventually([&] { return driver->status().state == LinkState::EmergencyStop; }))
+        << log();
+    EXPECT_EQ(driver->message(), "emergency stop");
+    // A reset while stopped tries no connection.
+    LoopbackController controller(world.model, world.keyboard, world.start, address.rtde_port,
+                                  address.script_port);
+    driver->request_reset();
+    std::this_thread::sleep_for(300ms);
+    EXPECT_EQ(driver->status().state, LinkState::EmergencyStop);
+    EXPECT_EQ(driver->status().failed_connections, 1u);
+    EXPECT_EQ(driver->status().connections, 0u);
+    driver->set_emergency_stop(false);
+    ASSERT_TRUE(eventually([&] { return driver->status().state == LinkState::Disconnected; }))
+        << log();
+    EXPECT_EQ(driver->message(), "emergency stop released");
+    driver->request_reset();
+    ASSERT_TRUE(running(*driver)) << log();
+    EXPECT_EQ(driver->status().connections, 1u);
+}
+
 TEST_F(ArmDriverTest, ARefusedConnectionWaitsForAResetWithoutAutoReconnect) {
     // A port nobody listens on: a controller that was just switched off.
     ControllerAddress address;

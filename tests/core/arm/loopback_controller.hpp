@@ -66,6 +66,8 @@ public:
     std::vector<robot::KeyEvent> keys() { return emulator_->take_key_events(); }
     /// A collision, as the controller would see one.
     void collide() { emulator_->inject_protective_stop("collision"); }
+    /// The control program stopped on the controller (the pendant's or the dashboard's stop).
+    void stop_program() { emulator_->stop_running_program("stopped on the teach pendant"); }
     void kill() {
         if (!server_)
             return;
