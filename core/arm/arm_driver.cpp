@@ -1,18 +1,14 @@
 #include "arm/arm_driver.hpp"
 
-#include "arm/embedded_controller.hpp"
+#include "arm/networked_arm.hpp"
 #include "arm/reconnect_backoff.hpp"
 #include "robot/kinematics.hpp"
-#include "rtde/dashboard_client.hpp"
 
-#include <algorithm>
 #include <cerrno>
-#include <cmath>
 #include <cstring>
 #include <ctime>
 #include <exception>
 #include <memory>
-#include <optional>
 #include <stdexcept>
 #include <thread>
 
@@ -21,15 +17,8 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-/// Controller cycles the plan catches up at most in one go (more were missed: the plan jumps).
-constexpr int kMaxCatchUpCycles = 25;
-
 bool usable_rate(double rate) noexcept {
     return rate == 125.0 || rate == 500.0;
-}
-
-std::string endpoint(const ControllerAddress& a) {
-    return a.host + ":" + std::to_string(a.rtde_port);
 }
 
 } // namespace
@@ -451,198 +440,9 @@ void ArmDriver::run_simulation(double rate, bool stepped) {
 }
 
 void ArmDriver::run_networked(ArmMode mode, double rate) {
-    std::optional<EmbeddedController> emulator;
-    RtdeLinkSettings link_settings = settings_.link;
-    if (mode == ArmMode::Emulator) {
-        robot::Kinematics kinematics(model_);
-        const robot::Joints start = robot::chord_hover_pose(kinematics, keyboard_, music::Chord::C,
-                                                            settings_.control.stroke.hover);
-        emulator.emplace(model_, keyboard_, start, rate);
-        link_settings.address = emulator->address();
-    } else {
-        take_address_requests();
-        link_settings.address = address();
+    NetworkedArm arm(*this, mode, rate);
+    while (!mode_changed(mode, rate) && arm.step()) {
     }
-    // The plan runs on the controller's clock: cycle times are its timestamps (they count its
-    // cycles) plus time_base, fixed when the program starts, so a late wake-up of this thread
-    // shifts no target. Cues and keys convert through the same time_base.
-    double time_base = 0.0;     ///< now() − the controller's timestamp, when the program started
-    double planned_until = 0.0; ///< the controller timestamp of the last cycle planned
-    RtdeLink link(link_settings);
-    ReconnectBackoff backoff(settings_.backoff_initial, settings_.backoff_maximum);
-    std::unique_ptr<robot::RobotController> controller;
-    LinkState state = LinkState::Connecting;
-    double retry_at = 0.0;
-    bool attempted = false; ///< the first attempt is made without being asked
-    double last_state = 0.0;
-    const auto lose = [&](const std::string& why) {
-        controller.reset();
-        failed_connections_.fetch_add(1);
-        retry_at = now() + backoff.next_delay();
-        state = auto_reconnect_.load() ? LinkState::Reconnecting : LinkState::Disconnected;
-        set_state(state, why);
-    };
-    // Starts the control program and publishes Running; a new connection is counted before, so
-    // that whoever sees Running also sees it counted.
-    const auto restart = [&](const std::string& why, bool new_connection) {
-        link.start_program();
-        time_base = now() - link.sample().timestamp;
-        planned_until = link.sample().timestamp;
-        controller_offset_.store(time_base, std::memory_order_relaxed);
-        controller = std::make_unique<robot::RobotController>(
-            model_, keyboard_, networked_settings(link.period()), link.sample().q);
-        required_lead_.store(controller->required_lead());
-        period_.store(link.period());
-        fault_.store(0);
-        if (new_connection)
-            connections_.fetch_add(1);
-        state = LinkState::Running;
-        set_state(state, why);
-    };
-
-    while (!mode_changed(mode, rate)) {
-        if (mode == ArmMode::Robot && take_address_requests())
-            return; // start again at the new address
-        // A reset is taken only where it can act: unconnected, or with a fresh state.
-        bool reset = false;
-        const bool estop = estop_.load();
-        if (emulator)
-            for (robot::KeyEvent e : emulator->take_key_events()) {
-                e.time += time_base;
-                push_key(e);
-            }
-
-        if (!link.connected()) {
-            if (controller)
-                lose("lost the connection to " + endpoint(link_settings.address) + ": " +
-                     link.error());
-            drain_cues(nullptr, now());
-            reset = reset_.exchange(false);
-            const bool due = reset || !attempted || (auto_reconnect_.load() && now() >= retry_at);
-            if (estop || !due) {
-                if (estop && state != LinkState::EmergencyStop)
-                    set_state(state = LinkState::EmergencyStop, "emergency stop");
-                else if (!estop && state == LinkState::EmergencyStop)
-                    set_state(state = LinkState::Disconnected, "emergency stop released");
-                wait(std::chrono::milliseconds(5));
-                continue;
-            }
-            set_state(state = LinkState::Connecting,
-                      "connecting to " + endpoint(link_settings.address));
-            attempted = true;
-            try {
-                link.open();
-                restart("running on " + endpoint(link_settings.address) + " at " +
-                            std::to_string(static_cast<int>(std::lround(1.0 / link.period()))) +
-                            " Hz",
-                        true);
-                backoff.reset();
-                last_state = now();
-                publish_joints(link.sample().q);
-            } catch (const std::exception& e) {
-                link.close(false);
-                lose("cannot drive the arm at " + endpoint(link_settings.address) + ": " +
-                     e.what());
-            }
-            continue;
-        }
-
-        // Connected: one cycle per controller state.
-        if (!link.poll()) {
-            if (now() - last_state > settings_.stall_timeout) {
-                link.close(false);
-                lose("the controller at " + endpoint(link_settings.address) +
-                     " sent no state for " + std::to_string(settings_.stall_timeout) + " s");
-            } else {
-                wait(std::chrono::microseconds(200));
-            }
-            continue;
-        }
-        reset = reset_.exchange(false);
-        last_state = now();
-        const ControllerSample& sample = link.sample();
-        const double t = time_base + sample.timestamp;
-        publish_joints(sample.q);
-
-        if (estop) {
-            if (state != LinkState::EmergencyStop) {
-                link.send(rtde::ControlCommand::Stop, sample.q);
-                controller.reset();
-                set_state(state = LinkState::EmergencyStop, "emergency stop: stopj sent");
-            }
-            drain_cues(nullptr, t);
-            continue;
-        }
-        if (sample.safety == rtde::SafetyMode::ProtectiveStop) {
-            if (state != LinkState::ProtectiveStop) {
-                controller.reset();
-                fault_.store(0);
-                set_state(state = LinkState::ProtectiveStop,
-                          "the controller made a protective stop; reset to go on");
-            }
-            drain_cues(nullptr, t);
-            if (reset) {
-                // The dashboard's unlock, as on a real controller; the program restarts once
-                // the controller reports normal again.
-                try {
-                    rtde::unlock_protective_stop(link_settings.address.host,
-                                                 link_settings.address.dashboard_port,
-                                                 settings_.link.timeout);
-                    set_state(state, "protective stop unlocked; restarting the program");
-                } catch (const std::exception& e) {
-                    set_state(state, std::string("cannot unlock the protective stop: ") + e.what() +
-                                         " (unlock it on the teach pendant)");
-                }
-            }
-            continue;
-        }
-        if (!sample.program_running || !controller) {
-            drain_cues(nullptr, t);
-            const bool resume =
-                reset || state == LinkState::EmergencyStop || state == LinkState::ProtectiveStop;
-            if (resume) {
-                try {
-                    restart("running again", false);
-                } catch (const std::exception& e) {
-                    link.close(false);
-                    lose(std::string("cannot restart the control program: ") + e.what());
-                }
-            } else if (state != LinkState::Fault) {
-                controller.reset();
-                set_state(state = LinkState::Fault,
-                          "the control program stopped on the controller; reset to restart it");
-            }
-            continue;
-        }
-
-        drain_cues(state == LinkState::Running ? controller.get() : nullptr, t);
-        // One plan cycle per controller cycle, also for states this thread was too late to see
-        // (their targets were never sent; the plan stays the one simulation would run).
-        const double period = link.period();
-        const double behind = std::round((sample.timestamp - planned_until) / period);
-        const int cycles = std::clamp(static_cast<int>(behind), 1, kMaxCatchUpCycles);
-        for (int c = cycles - 1; c > 0; --c)
-            controller->cycle(t - c * period);
-        planned_until = sample.timestamp;
-        const robot::Joints& target = controller->cycle(t);
-        if (!link.send(rtde::ControlCommand::Servo, target))
-            continue; // handled as a lost connection next time round
-        targets_sent_.fetch_add(1, std::memory_order_relaxed);
-        const robot::SafetyFault fault = controller->limiter().fault();
-        if (state == LinkState::Running && fault != robot::SafetyFault::None) {
-            fault_.store(static_cast<int>(fault));
-            state = LinkState::Fault;
-            set_state(state, std::string("the arm stopped: ") + std::string(describe(fault)));
-        } else if (state == LinkState::Fault && reset) {
-            controller = std::make_unique<robot::RobotController>(
-                model_, keyboard_, networked_settings(link.period()), sample.q);
-            fault_.store(0);
-            set_state(state = LinkState::Running, "running again");
-        }
-        if (state == LinkState::Running)
-            cycles_.fetch_add(1, std::memory_order_relaxed);
-    }
-    link.close(true);
 }
 
 } // namespace duet::arm

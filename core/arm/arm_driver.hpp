@@ -157,9 +157,13 @@ public:
     ControllerAddress address() const;
 
 private:
+    // The networked modes' state machine works the driver's rings, status and settings.
+    friend class NetworkedArm;
+
     void control_loop();
     /// `stepped`: on the clock advance_to() steps (free-wheeling).
     void run_simulation(double rate, bool stepped);
+    /// Steps a NetworkedArm (networked_arm.hpp) until the mode, or the robot's address, changes.
     void run_networked(ArmMode mode, double rate);
     /// The mode the control loop runs: the simulation while free-wheeling, else the one asked.
     ArmMode effective_mode() const noexcept;
