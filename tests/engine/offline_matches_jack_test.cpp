@@ -2,7 +2,8 @@
 // by Rehearsal and TakeRecorder, and by the offline backend at the same period length. The
 // plugins are the same binaries with the same settings and hear the same frames: the chords come
 // out at the same frames. The arm's keys: live, its simulation runs on the steady clock beside
-// JACK's, so they agree to within its control cycle.
+// JACK's, at other phases of the periods, and a key its thread computed late goes out a period
+// later; so they agree to within a period of the server and a control cycle.
 #include "engine/offline_rehearsal.hpp"
 #include "engine/rehearsal.hpp"
 #include "engine/take.hpp"
@@ -71,7 +72,7 @@ TEST_F(OfflineMatchesJack, TheChordsComeOutAtTheSameFrames) {
     }
 }
 
-TEST_F(OfflineMatchesJack, TheArmsKeysAgreeToWithinItsControlCycle) {
+TEST_F(OfflineMatchesJack, TheArmsKeysAgreeToWithinAPeriodAndAControlCycle) {
     const RecordedTake on_jack = live(true);
     OfflineRehearsal offline(four_bar_session(melody, true), offline_options(1024));
     const RecordedTake rendered = offline.play();
@@ -82,7 +83,9 @@ TEST_F(OfflineMatchesJack, TheArmsKeysAgreeToWithinItsControlCycle) {
     double largest = 0.0;
     for (std::size_t i = 0; i < offline_strokes.size(); ++i) {
         EXPECT_EQ(live_strokes[i].pitch_classes, offline_strokes[i].pitch_classes) << i;
-        EXPECT_NEAR(live_strokes[i].time, offline_strokes[i].time, 0.008) << i;
+        EXPECT_NEAR(live_strokes[i].time, offline_strokes[i].time,
+                    static_cast<double>(server.period()) / 48000.0 + 0.008)
+            << i;
         largest = std::max(largest, std::abs(live_strokes[i].time - offline_strokes[i].time));
     }
     RecordProperty("largest_difference_us", static_cast<int>(std::lround(largest * 1e6)));

@@ -22,7 +22,7 @@ protected:
 };
 
 TEST_F(AccompanistPorts, AreDescribedByIndex) {
-    ASSERT_EQ(ports.size(), 26u);
+    ASSERT_EQ(ports.size(), 27u);
     for (std::uint32_t i = 0; i < ports.size(); ++i)
         EXPECT_EQ(ports[i].index, i);
     EXPECT_EQ(ports[0].symbol, "melody_in");
@@ -33,6 +33,11 @@ TEST_F(AccompanistPorts, AreDescribedByIndex) {
     EXPECT_TRUE(ports[22].is_input());
     EXPECT_EQ(ports[25].symbol, "pickup");
     EXPECT_TRUE(ports[25].is_input());
+    // Its decisions go out as atom objects, not MIDI: no JACK port, a ring to the host.
+    EXPECT_EQ(ports[26].symbol, "notify");
+    EXPECT_TRUE(ports[26].is_output());
+    EXPECT_EQ(ports[26].kind, PortKind::atom);
+    EXPECT_FALSE(ports[26].midi);
 }
 
 TEST_F(AccompanistPorts, MidiSequencesAreAtomPortsThatSupportMidi) {
