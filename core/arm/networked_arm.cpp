@@ -117,16 +117,22 @@ LinkState NetworkedArm::connecting() {
     }
 }
 
-LinkState NetworkedArm::running() {
+std::optional<LinkState> NetworkedArm::taken_over() {
     if (!link_.connected())
         return unconnected();
     if (!poll())
         return stalled();
     if (estop_)
         return stop_now();
-    const ControllerSample& sample = link_.sample();
-    if (sample.safety == rtde::SafetyMode::ProtectiveStop)
+    if (link_.sample().safety == rtde::SafetyMode::ProtectiveStop)
         return protective_stopped();
+    return std::nullopt;
+}
+
+LinkState NetworkedArm::running() {
+    if (const std::optional<LinkState> next = taken_over())
+        return *next;
+    const ControllerSample& sample = link_.sample();
     if (!sample.program_running || !controller_) {
         driver_.drain_cues(nullptr, t_);
         if (reset_)
@@ -148,15 +154,9 @@ LinkState NetworkedArm::running() {
 }
 
 LinkState NetworkedArm::fault() {
-    if (!link_.connected())
-        return unconnected();
-    if (!poll())
-        return stalled();
-    if (estop_)
-        return stop_now();
+    if (const std::optional<LinkState> next = taken_over())
+        return *next;
     const ControllerSample& sample = link_.sample();
-    if (sample.safety == rtde::SafetyMode::ProtectiveStop)
-        return protective_stopped();
     if (!sample.program_running || !controller_) {
         // The program stopped (now or before): a reset starts it again.
         driver_.drain_cues(nullptr, t_);
@@ -174,14 +174,8 @@ LinkState NetworkedArm::fault() {
 }
 
 LinkState NetworkedArm::protective_stop() {
-    if (!link_.connected())
-        return unconnected();
-    if (!poll())
-        return stalled();
-    if (estop_)
-        return stop_now();
-    if (link_.sample().safety == rtde::SafetyMode::ProtectiveStop)
-        return protective_stopped();
+    if (const std::optional<LinkState> next = taken_over())
+        return *next;
     // Normal again (unlocked): the program restarts (no plan runs in a protective stop).
     driver_.drain_cues(nullptr, t_);
     return restart_program();

@@ -68,6 +68,10 @@ private:
     /// short wait for the next attempt, or the decision to make it (Connecting).
     LinkState unconnected();
     LinkState connecting();
+    /// What takes over in every connected state but the emergency stop's, in this order: a
+    /// lost link, a stalled one, the emergency stop, the controller's protective stop (each
+    /// with a fresh state); nullopt when none does.
+    std::optional<LinkState> taken_over();
     LinkState running();
     LinkState fault();
     LinkState protective_stop();
