@@ -209,12 +209,14 @@ void OfflineGraph::connect(const std::string& source, const std::string& destina
     const PortInfo& input = sink.instance->ports()[to];
     if (!input.is_input())
         throw HostError("'" + destination + "' is not an input");
+    Node::Feed wanted;
     if (const auto found = sources_.find(source); found != sources_.end()) {
         if (!carries_midi(input))
             throw HostError("'" + source + "' plays MIDI, and '" + destination + "' takes none");
+        wanted.source = found->second.get();
     } else {
         std::uint32_t from = 0;
-        Node& feeder = node_of(source, from);
+        const Node& feeder = node_of(source, from);
         const PortInfo& output = feeder.instance->ports()[from];
         if (!output.is_output())
             throw HostError("'" + source + "' is not an output");
@@ -223,19 +225,13 @@ void OfflineGraph::connect(const std::string& source, const std::string& destina
             !(carries_midi(input) || carries_audio(input)))
             throw HostError("'" + source + "' and '" + destination +
                             "' do not carry MIDI or audio alike");
+        wanted.node = &feeder;
+        wanted.index = from;
     }
     for (const Node::Feed& feed : sink.feeds[to])
-        if ((feed.source != nullptr && sources_.at(source).get() == feed.source) ||
-            (feed.node != nullptr &&
-             feed.node->client + ":" + feed.node->instance->ports()[feed.index].symbol == source))
-            return;
-    if (const auto found = sources_.find(source); found != sources_.end()) {
-        sink.feeds[to].push_back({nullptr, 0, found->second.get()});
-    } else {
-        std::uint32_t from = 0;
-        const Node& feeder = node_of(source, from);
-        sink.feeds[to].push_back({&feeder, from, nullptr});
-    }
+        if (feed.node == wanted.node && feed.index == wanted.index && feed.source == wanted.source)
+            return; // connected already
+    sink.feeds[to].push_back(wanted);
     ordered_ = false;
 }
 

@@ -224,7 +224,13 @@ TEST_F(OfflineGraphTest, SaysWhichPortIsWrong) {
     graph.connect("Duet Player:midi_out", "Duet Meter:human_in");
     graph.connect("Duet Player:midi_out", "Duet Meter:human_in"); // once only
     EXPECT_EQ(graph.connections().size(), 1u);
+    // A plugin's output beside the source into the same input: both feed it.
+    graph.connect("Duet Accompanist:chords_out", "Duet Meter:human_in");
+    graph.connect("Duet Accompanist:chords_out", "Duet Meter:human_in");
+    EXPECT_EQ(graph.connections().size(), 2u);
+    EXPECT_TRUE(graph.connected("Duet Accompanist:chords_out", "Duet Meter:human_in"));
     graph.disconnect("Duet Player:midi_out", "Duet Meter:human_in");
+    graph.disconnect("Duet Accompanist:chords_out", "Duet Meter:human_in");
     EXPECT_TRUE(graph.connections().empty());
 }
 
