@@ -6,7 +6,7 @@
 #include "engine/demo.hpp"
 #include "engine/rehearsal.hpp"
 #include "engine/session.hpp"
-#include "engine/supervisor.hpp"
+#include "engine/session_document.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -32,11 +32,14 @@ void on_signal(int) {
 /// A session without a take: runs until the seconds are up, the melody has been played (with its
 /// last chord), or Ctrl-C; when the server goes away, waits for it to return and reopens the
 /// session as it was (a melody then starts again from the beginning).
-int run_supervised(const engine::Session& session, engine::RehearsalOptions options, double seconds,
-                   bool loop, const std::optional<std::string>& save_to) {
+int run_supervised(const engine::Session& session, const std::filesystem::path& file,
+                   engine::RehearsalOptions options, double seconds, bool loop,
+                   const std::optional<std::string>& save_to) {
     using namespace duet::engine;
     using clock = std::chrono::steady_clock;
-    Supervisor supervisor(session, std::move(options));
+    SessionDocument document(std::move(options), 20);
+    document.open(session, file);
+    Supervisor& supervisor = *document.supervisor();
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
     const auto began = clock::now();
@@ -71,7 +74,7 @@ int run_supervised(const engine::Session& session, engine::RehearsalOptions opti
     }
     if (save_to) {
         supervisor.refresh();
-        supervisor.last_known().save(*save_to);
+        document.save(*save_to);
         std::printf("saved the session to %s\n", save_to->c_str());
     }
     return 0;
@@ -135,7 +138,7 @@ int run_headless(const Arguments& args) {
     }
 
     if (args.has("--session") && play.take_dir.empty())
-        return run_supervised(session, options, play.seconds, play.loop,
+        return run_supervised(session, *args.value("--session"), options, play.seconds, play.loop,
                               args.value("--save-session"));
 
     Rehearsal rehearsal(session, options);

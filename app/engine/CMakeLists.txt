@@ -10,7 +10,7 @@ target_link_libraries(duet_session PRIVATE nlohmann_json::nlohmann_json duet_war
 
 add_library(duet_engine STATIC server.cpp synth_client.cpp rehearsal.cpp arm_link.cpp take.cpp
             demo.cpp supervisor.cpp transport.cpp performance.cpp session_plugins.cpp
-            offline_rehearsal.cpp)
+            offline_rehearsal.cpp session_document.cpp)
 duet_unity_build(duet_engine)
 target_include_directories(duet_engine PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/..")
 target_link_libraries(duet_engine PUBLIC duet_session duet_host duet_synth duet_jack duet_core

@@ -49,7 +49,7 @@ QString path_text(const std::filesystem::path& p) {
 
 MainWindow::MainWindow(WindowOptions options, QWidget* parent)
     : QMainWindow(parent), options_(std::move(options)),
-      arm_model_(robot::RobotModel::from_file(options_.urdf)),
+      arm_model_(robot::RobotModel::from_file(options_.urdf)), document_(options_.rehearsal, 10),
       recent_(options_.settings_organisation, options_.settings_application) {
     prompt_ = [this](const QString& question) {
         const auto answer = QMessageBox::question(
@@ -208,48 +208,28 @@ void MainWindow::build_layout() {
 
 // ---- sessions ---------------------------------------------------------------------------------
 
-engine::RehearsalOptions MainWindow::options_for(const std::filesystem::path& file) const {
-    engine::RehearsalOptions o = options_.rehearsal;
-    if (!file.empty())
-        o.base_dir = std::filesystem::absolute(file).parent_path();
-    return o;
-}
-
 engine::Rehearsal* MainWindow::rehearsal() {
-    return supervisor_ ? supervisor_->rehearsal() : nullptr;
+    return document_.rehearsal();
 }
 
 QString MainWindow::open_session(const engine::Session& session,
                                  const std::filesystem::path& file) {
-    std::optional<engine::Session> previous;
-    std::filesystem::path previous_file = file_;
-    if (engine::Rehearsal* r = rehearsal())
-        previous = r->capture();
-    else if (supervisor_)
-        previous = supervisor_->last_known();
-    close_session();
+    close_widgets();
     try {
-        supervisor_ = std::make_unique<engine::Supervisor>(session, options_for(file), 10);
+        document_.open(session, file);
     } catch (const std::exception& e) {
-        const QString error = text_of(e);
-        if (previous) {
-            try {
-                supervisor_ =
-                    std::make_unique<engine::Supervisor>(*previous, options_for(previous_file), 10);
-                file_ = previous_file;
-                bind();
-            } catch (const std::exception& again) {
-                show_status(tr("The previous session could not be reopened either: %1")
-                                .arg(text_of(again)));
-            }
-        }
+        // The previous session is open again, when there was one and it reopened.
+        if (document_.is_open())
+            bind();
+        else if (!document_.reopen_problem().empty())
+            show_status(tr("The previous session could not be reopened either: %1")
+                            .arg(QString::fromStdString(document_.reopen_problem())));
         update_actions();
         update_title();
-        return error;
+        emit session_changed();
+        return text_of(e);
     }
-    file_ = file;
     bind();
-    set_baseline();
     if (!file.empty())
         recent_.add(path_text(file));
     refill_recent_menu();
@@ -271,15 +251,8 @@ QString MainWindow::open_file(const std::filesystem::path& file) {
 }
 
 QString MainWindow::save_to(const std::filesystem::path& file) {
-    engine::Rehearsal* r = rehearsal();
-    if (r == nullptr && !supervisor_)
-        return tr("no session is open");
     try {
-        const engine::Session now = r != nullptr ? r->capture() : supervisor_->last_known();
-        now.save(file);
-        file_ = file;
-        baseline_ = now;
-        dirty_ = false;
+        document_.save(file);
     } catch (const std::exception& e) {
         return text_of(e);
     }
@@ -290,53 +263,35 @@ QString MainWindow::save_to(const std::filesystem::path& file) {
     return {};
 }
 
-void MainWindow::close_session() {
-    if (!supervisor_)
-        return;
+void MainWindow::close_widgets() {
     record_->blockSignals(true);
     record_->setChecked(false);
     record_->blockSignals(false);
     unbind();
-    supervisor_.reset();
-    baseline_.reset();
-    dirty_ = false;
-    file_.clear();
+}
+
+void MainWindow::close_session() {
+    if (!document_.is_open())
+        return;
+    close_widgets();
+    document_.close();
     update_actions();
     update_title();
     emit session_changed();
 }
 
-void MainWindow::set_baseline() {
-    baseline_.reset();
-    opened_at_ = std::chrono::steady_clock::now();
-    dirty_ = false;
-}
-
 void MainWindow::check_dirty() {
-    engine::Rehearsal* r = rehearsal();
-    if (r == nullptr) {
-        // Closed, or the server is away: nothing can have changed meanwhile.
-        if (!supervisor_)
-            dirty_ = false;
-        return;
-    }
-    if (!baseline_) {
-        if (std::chrono::steady_clock::now() - opened_at_ < std::chrono::seconds(1))
-            return;
-        baseline_ = r->capture(); // what was opened: nothing differs from it yet
-        dirty_ = false;
-    } else {
-        dirty_ = !(r->capture() == *baseline_);
-    }
+    document_.check_dirty();
     update_title();
 }
 
 bool MainWindow::settle_unsaved_changes() {
     check_dirty();
-    if (!dirty_)
+    if (!document_.dirty())
         return true;
-    const QString name =
-        file_.empty() ? tr("The new session") : QFileInfo(path_text(file_)).fileName();
+    const QString name = document_.file().empty()
+                             ? tr("The new session")
+                             : QFileInfo(path_text(document_.file())).fileName();
     switch (prompt_(tr("%1 has unsaved changes. Save them?").arg(name))) {
     case UnsavedChoice::save:
         return on_save();
@@ -363,6 +318,9 @@ void MainWindow::bind() {
         strip->setTitle(QString::fromStdString(instance->client_name()));
         connect(strip, &ui::PluginStrip::control_refused, this, [this](const QString& symbol) {
             show_status(tr("The plugin did not take the change of %1").arg(symbol));
+        });
+        connect(strip, &ui::PluginStrip::parameter_refused, this, [this](const QString& label) {
+            show_status(tr("The plugin did not take the new %1").arg(label));
         });
         connect(strip, &ui::PluginStrip::preset_failed, this, [this](const QString& label) {
             show_status(tr("The preset %1 could not be loaded").arg(label));
@@ -407,72 +365,37 @@ void MainWindow::unbind() {
 
 // ---- the player ---------------------------------------------------------------------------------
 
-QString MainWindow::reopen_with(const engine::Session& changed) {
-    // Before the first baseline, the session as it is now (before the change) is what was opened.
-    std::optional<engine::Session> saved = baseline_;
-    if (!saved && rehearsal() != nullptr)
-        saved = rehearsal()->capture();
-    const std::filesystem::path file = file_;
-    const QString error = open_session(changed, file);
-    // The same session changed (or, when that failed, as it was): what was saved is still what
-    // counts as saved.
-    baseline_ = saved;
-    check_dirty();
+QString MainWindow::edit(const std::function<void(engine::SessionDocument&)>& change) {
+    if (!document_.is_open())
+        return tr("no session is open");
+    close_widgets();
+    QString error;
+    try {
+        change(document_);
+    } catch (const std::exception& e) {
+        error = text_of(e);
+    }
+    // The session changed, or as it was when the change failed.
+    if (document_.is_open())
+        bind();
+    update_actions();
+    update_title();
+    emit session_changed();
     return error;
 }
 
 QString MainWindow::set_player(const engine::PlayerSettings& player) {
-    engine::Rehearsal* r = rehearsal();
-    if (r == nullptr)
-        return tr("no session is open");
-    engine::Session session = r->capture();
-    session.player = player;
-    return reopen_with(session);
+    return edit([&](engine::SessionDocument& d) { d.set_player(player); });
 }
 
 // ---- plugins ----------------------------------------------------------------------------------
 
 QString MainWindow::add_plugin(const std::string& uri) {
-    engine::Rehearsal* r = rehearsal();
-    if (r == nullptr)
-        return tr("no session is open");
-    std::string name = uri;
-    bool found = false;
-    for (const host::PluginInfo& info : r->world().plugins())
-        if (info.uri == uri) {
-            name = info.name;
-            found = true;
-        }
-    if (!found)
-        return tr("no LV2 plugin <%1> is installed").arg(QString::fromStdString(uri));
-    engine::Session session = r->capture();
-    const auto taken = [&](const std::string& candidate) {
-        for (const engine::PluginEntry& p : session.plugins)
-            if (p.name == candidate)
-                return true;
-        return false;
-    };
-    const std::string& suffix = options_.rehearsal.helper_suffix;
-    std::string client = name + suffix;
-    for (int n = 2; taken(client); ++n)
-        client = name + " " + std::to_string(n) + suffix;
-    session.plugins.push_back({uri, client, {}, {}});
-    return reopen_with(session);
+    return edit([&](engine::SessionDocument& d) { d.add_plugin(uri); });
 }
 
 QString MainWindow::remove_plugin(std::size_t index) {
-    engine::Rehearsal* r = rehearsal();
-    if (r == nullptr)
-        return tr("no session is open");
-    engine::Session session = r->capture();
-    if (index >= session.plugins.size())
-        return tr("the session has no plugin %1").arg(index + 1);
-    const std::string prefix = session.plugins[index].name + ":";
-    session.plugins.erase(session.plugins.begin() + static_cast<std::ptrdiff_t>(index));
-    std::erase_if(session.connections, [&](const engine::Connection& c) {
-        return c.source.rfind(prefix, 0) == 0 || c.destination.rfind(prefix, 0) == 0;
-    });
-    return reopen_with(session);
+    return edit([&](engine::SessionDocument& d) { d.remove_plugin(index); });
 }
 
 QDialog* MainWindow::open_add_plugin_dialog() {
@@ -552,15 +475,8 @@ QDialog* MainWindow::open_player_dialog() {
 // ---- the keyboard calibration ------------------------------------------------------------------
 
 std::optional<robot::KeyboardCalibration> MainWindow::keyboard_calibration() {
-    engine::Rehearsal* r = rehearsal();
-    host::JackInstance* arm = r != nullptr ? r->robot() : nullptr;
-    if (arm == nullptr)
-        return std::nullopt;
-    const std::optional<std::string> text = arm->state_string(plugins::robot::uris::keyboard);
-    if (!text)
-        return robot::KeyboardCalibration{};
     try {
-        return robot::parse_keyboard(*text, arm->client_name());
+        return document_.keyboard_calibration();
     } catch (const std::exception& e) {
         show_status(tr("The robot's calibration does not read: %1").arg(text_of(e)));
         return robot::KeyboardCalibration{};
@@ -568,15 +484,8 @@ std::optional<robot::KeyboardCalibration> MainWindow::keyboard_calibration() {
 }
 
 QString MainWindow::apply_calibration(const robot::KeyboardCalibration& calibration) {
-    engine::Rehearsal* r = rehearsal();
-    host::JackInstance* arm = r != nullptr ? r->robot() : nullptr;
-    if (arm == nullptr)
-        return tr("this session has no robot");
-    if (const auto problem = calibration.problem())
-        return QString::fromStdString(*problem);
     try {
-        arm->restore_state_string(plugins::robot::uris::keyboard,
-                                  robot::serialize_keyboard(calibration));
+        document_.apply_calibration(calibration);
     } catch (const std::exception& e) {
         return text_of(e);
     }
@@ -650,11 +559,12 @@ void MainWindow::refresh_all() {
     if (engine::Rehearsal* r = rehearsal();
         r && !r->server_alive() && (transport_ || !surfaces_.empty()))
         unbind();
-    if (supervisor_ && ticks_ % kSuperviseEvery == 0) {
-        switch (supervisor_->tick()) {
+    if (engine::Supervisor* supervisor = document_.supervisor();
+        supervisor && ticks_ % kSuperviseEvery == 0) {
+        switch (supervisor->tick()) {
         case engine::Supervisor::Event::lost: {
             record_->setChecked(false);
-            const QString reason = QString::fromStdString(supervisor_->lost_reason());
+            const QString reason = QString::fromStdString(supervisor->lost_reason());
             server_label_->setText(tr("JACK server gone — waiting for it to return"));
             show_status(tr("The JACK server went away (%1); the session reopens when it returns")
                             .arg(reason));
@@ -688,7 +598,7 @@ void MainWindow::refresh_all() {
             engine::Transport::Monitor m = transport_->monitor(kPianoRollSeconds);
             piano_roll_->show_notes(std::move(m.human), std::move(m.partner), m.now);
         }
-        if (!baseline_ || ticks_ % (1000 / kRefreshMs) == 0) {
+        if (!document_.settled() || ticks_ % (1000 / kRefreshMs) == 0) {
             check_dirty();
             offer_piano_ports();
         }
@@ -709,16 +619,17 @@ void MainWindow::update_actions() {
     reset_->setEnabled(open && rehearsal()->accompanist() != nullptr);
     record_->setEnabled(open && transport_ && transport_->can_record());
     export_->setEnabled(open && transport_ && transport_->has_take());
-    save_->setEnabled(supervisor_ != nullptr);
-    save_as_->setEnabled(supervisor_ != nullptr && !options_.session_managed);
+    save_->setEnabled(document_.is_open());
+    save_as_->setEnabled(document_.is_open() && !options_.session_managed);
 }
 
 void MainWindow::update_title() {
-    QString name = file_.empty() ? tr("New session") : QFileInfo(path_text(file_)).fileName();
-    if (!supervisor_)
+    const std::filesystem::path& file = document_.file();
+    QString name = file.empty() ? tr("New session") : QFileInfo(path_text(file)).fileName();
+    if (!document_.is_open())
         name = tr("No session");
-    setWindowTitle(
-        QStringLiteral("%1%2 — Duet").arg(name, dirty_ ? QStringLiteral(" *") : QString()));
+    setWindowTitle(QStringLiteral("%1%2 — Duet")
+                       .arg(name, document_.dirty() ? QStringLiteral(" *") : QString()));
 }
 
 void MainWindow::show_status(const QString& text) {
@@ -781,9 +692,9 @@ void MainWindow::on_open() {
 }
 
 bool MainWindow::on_save() {
-    if (file_.empty())
+    if (document_.file().empty())
         return on_save_as();
-    if (const QString error = save_to(file_); !error.isEmpty()) {
+    if (const QString error = save_to(document_.file()); !error.isEmpty()) {
         QMessageBox::warning(this, tr("Cannot save the session"), error);
         return false;
     }
@@ -905,7 +816,7 @@ void MainWindow::closeEvent(QCloseEvent* event) {
     }
     timer_->stop();
     unbind();
-    supervisor_.reset();
+    document_.close();
     event->accept();
 }
 

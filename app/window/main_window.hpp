@@ -2,7 +2,7 @@
 
 #include "engine/rehearsal.hpp"
 #include "engine/session.hpp"
-#include "engine/supervisor.hpp"
+#include "engine/session_document.hpp"
 #include "engine/transport.hpp"
 #include "robot/keyboard_geometry.hpp"
 #include "robot/robot_model.hpp"
@@ -60,11 +60,12 @@ struct WindowOptions {
 /// take) and the File menu (new, demo, open, recent, save, save as, quit, with a prompt for
 /// unsaved changes).
 ///
-/// It owns the open session through an engine::Supervisor: when the JACK server goes away, the
-/// window says so, empties the rack and waits; when the server returns the session is reopened as
-/// it was and the window fills again. A timer (kRefreshMs) refreshes every widget from the
-/// plugins' published values (lock-free: atomics and rings drained here, nothing waits on the
-/// audio thread) and checks the server every kSuperviseEvery ticks.
+/// It shows the open session through an engine::SessionDocument (opening with fallback, what
+/// counts as saved, the edits), whose Supervisor keeps it across the server: when the JACK server
+/// goes away, the window says so, empties the rack and waits; when the server returns the session
+/// is reopened as it was and the window fills again. A timer (kRefreshMs) refreshes every widget
+/// from the plugins' published values (lock-free: atomics and rings drained here, nothing waits on
+/// the audio thread) and checks the server every kSuperviseEvery ticks.
 class MainWindow : public QMainWindow {
     Q_OBJECT
 public:
@@ -97,10 +98,10 @@ public:
     engine::Rehearsal* rehearsal();
     engine::Transport* transport() { return transport_.get(); }
     /// The session file (empty for a new session).
-    const std::filesystem::path& current_file() const { return file_; }
+    const std::filesystem::path& current_file() const { return document_.file(); }
     /// Whether the session differs from what was last opened or saved (plugins' controls and
     /// state, connections, settings), as of the last check (about once a second).
-    bool dirty() const { return dirty_; }
+    bool dirty() const { return document_.dirty(); }
     /// Checks dirty() now. The comparison starts a second after opening (the server's graph takes
     /// the session's connections asynchronously): the first check after that takes the baseline.
     void check_dirty();
@@ -186,14 +187,15 @@ private:
     void bind();   ///< makes surfaces and strips for the open rehearsal
     void unbind(); ///< drops them (before the rehearsal goes)
     void update_actions();
-    /// Reopens the session as `changed` (same file), keeping what counts as saved.
-    QString reopen_with(const engine::Session& changed);
+    /// Makes `change` to the document (the widgets let go of the session first, and take the
+    /// session that is then open); returns its error, or an empty string.
+    QString edit(const std::function<void(engine::SessionDocument&)>& change);
+    /// Drops the widgets' hold on the open session (before it closes or reopens).
+    void close_widgets();
     void refill_remove_menu();
     void update_title();
     void show_status(const QString& text);
     void refill_recent_menu();
-    void set_baseline();
-    engine::RehearsalOptions options_for(const std::filesystem::path& file) const;
 
     void on_new();
     void on_demo();
@@ -205,13 +207,9 @@ private:
 
     WindowOptions options_;
     robot::RobotModel arm_model_;
-    std::unique_ptr<engine::Supervisor> supervisor_;
+    engine::SessionDocument document_;
     std::unique_ptr<engine::Transport> transport_;
     std::vector<std::unique_ptr<InstanceSurface>> surfaces_;
-    std::filesystem::path file_;
-    std::optional<engine::Session> baseline_; ///< as opened or saved; set once the graph settled
-    std::chrono::steady_clock::time_point opened_at_; ///< the baseline is taken a second after
-    bool dirty_ = false;
     long ticks_ = 0;
     QStringList offered_piano_ports_; ///< as last given to the robot panel
     std::string offered_piano_port_;

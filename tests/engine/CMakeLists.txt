@@ -16,7 +16,7 @@ gtest_discover_tests(duet_test_engine_offline DISCOVERY_TIMEOUT 30 PROPERTIES LA
 
 add_executable(duet_test_engine_jack synth_client_test.cpp server_test.cpp rehearsal_test.cpp
                arm_link_test.cpp headless_test.cpp supervisor_test.cpp transport_test.cpp
-               offline_matches_jack_test.cpp)
+               offline_matches_jack_test.cpp session_document_test.cpp)
 target_link_libraries(duet_test_engine_jack PRIVATE duet_engine duet_test_support duet_warnings
                       nlohmann_json::nlohmann_json
                       GTest::gtest_main)
