@@ -68,4 +68,18 @@ bool append_midi(LV2_Atom_Sequence* sequence, std::uint32_t capacity, std::int64
     return true;
 }
 
+bool append_atom(LV2_Atom_Sequence* sequence, std::uint32_t capacity, std::int64_t frame,
+                 const LV2_Atom& atom) noexcept {
+    const std::uint64_t used = sizeof(LV2_Atom) + std::uint64_t{sequence->atom.size};
+    const std::uint64_t needed = lv2_atom_pad_size(
+        static_cast<std::uint32_t>(sizeof(LV2_Atom_Event::time) + sizeof(LV2_Atom) + atom.size));
+    if (used + needed > capacity)
+        return false;
+    auto* out = reinterpret_cast<LV2_Atom_Event*>(reinterpret_cast<std::uint8_t*>(sequence) + used);
+    out->time.frames = frame;
+    std::memcpy(&out->body, &atom, sizeof(LV2_Atom) + atom.size);
+    sequence->atom.size += static_cast<std::uint32_t>(needed);
+    return true;
+}
+
 } // namespace duet::host

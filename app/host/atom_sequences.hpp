@@ -49,6 +49,12 @@ bool append_position(LV2_Atom_Sequence* sequence, std::uint32_t capacity, std::i
 bool append_midi(LV2_Atom_Sequence* sequence, std::uint32_t capacity, std::int64_t frame,
                  const std::uint8_t* data, std::uint32_t size, const AtomUrids& urids) noexcept;
 
+/// Appends `atom` (its header, then its body of atom.size bytes, contiguous) as an event at
+/// `frame` to sequence `sequence` (events in time order). False, and nothing written, when it
+/// does not fit.
+bool append_atom(LV2_Atom_Sequence* sequence, std::uint32_t capacity, std::int64_t frame,
+                 const LV2_Atom& atom) noexcept;
+
 /// Prepares output sequence `sequence` for run(): an atom:Chunk spanning the whole capacity, as
 /// the atom spec asks of hosts.
 void prepare_output_sequence(LV2_Atom_Sequence* sequence, std::uint32_t capacity,

@@ -63,6 +63,10 @@ public:
     }
 
     std::size_t capacity() const noexcept { return capacity_; }
+    /// Whether no message is waiting; either side may ask (the answer may be stale at once).
+    bool empty() const noexcept {
+        return head_.load(std::memory_order_acquire) == tail_.load(std::memory_order_acquire);
+    }
 
 private:
     static std::size_t checked(std::size_t capacity) {

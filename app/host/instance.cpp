@@ -62,6 +62,11 @@ Instance::Instance(World& world, const std::string& uri, double sample_rate,
         urids.map(LV2_ATOM__Object),   urids.map(LV2_ATOM__Long),  urids.map(LV2_ATOM__Float),
         urids.map(LV2_TIME__Position), urids.map(LV2_TIME__frame), urids.map(LV2_TIME__speed)};
     atom_float_ = urids.map(LV2_ATOM__Float);
+    parameters_ = describe_parameters(world_, plugin_);
+    for (const PortInfo& port : ports_)
+        if (port.patch_messages && !patch_port_)
+            patch_port_ = port.index;
+    patch_message_ = std::make_unique<std::uint64_t[]>(kPatchMessageBytes / 8);
 
     const std::size_t count = ports_.size();
     control_values_.assign(count, 0.0f);
@@ -246,6 +251,8 @@ void Instance::process(std::uint32_t frames, std::int64_t clock, PortIo& io) noe
                 if (clock_moved && port.time_position)
                     append_position(sequence(port.index), atom_capacity_[port.index], clock,
                                     atom_urids_);
+                if (patch_port_ == port.index)
+                    append_patch_messages(sequence(port.index), atom_capacity_[port.index]);
                 io.midi_in(port.index, sequence(port.index), atom_capacity_[port.index], counts);
             }
             break;

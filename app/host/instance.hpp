@@ -1,8 +1,10 @@
 #pragma once
 
 #include "host/atom_sequences.hpp"
+#include "host/byte_ring.hpp"
 #include "host/host_error.hpp"
 #include "host/host_features.hpp"
+#include "host/parameter_info.hpp"
 #include "host/plugin_log.hpp"
 #include "host/port_info.hpp"
 #include "host/worker.hpp"
@@ -99,6 +101,9 @@ enum class Pace {
 /// (silence) and counted.
 class Instance {
 public:
+    /// The largest patch:Set message (header, property and value) set_parameter() sends.
+    static constexpr std::uint32_t kPatchMessageBytes = 2048;
+
     /// Instantiates plugin `uri` from `world` at `sample_rate` and `block_length` and activates
     /// it. Throws PluginNotFound, MissingFeature, InstantiationError (naming the plugin) or
     /// HostError; on any of them, nothing is left behind.
@@ -150,6 +155,25 @@ public:
     /// same pause as restore_state(). Throws StateError when the plugin has no state interface
     /// or its restore() fails.
     void restore_state_string(const std::string& property_uri, const std::string& value);
+
+    /// The plugin's parameters (patch:writable), by URI.
+    const std::vector<ParameterInfo>& parameters() const { return parameters_; }
+    /// Sends patch:Set of parameter `uri` (one of parameters()) to `value`, as jalv does: a
+    /// message on a lock-free ring that the process thread appends, at frame 0 before anything
+    /// else, to the input that takes patch messages, in the next period the plugin runs (it
+    /// waits while the plugin is paused or bypassed). Throws HostError when `uri` is not one of
+    /// parameters(), the value is of another type or out of range, no input takes patch
+    /// messages, or the ring is full (the process thread is not running).
+    void set_parameter(const std::string& uri, const ParameterValue& value);
+    /// Parameter `uri`'s value as the plugin's state:interface save() stores it now; nullopt when
+    /// it stores none (or of another type). Safe while running, as save_state() is.
+    std::optional<ParameterValue> parameter(const std::string& uri) const;
+    /// patch:Set messages sent but not yet given to the plugin.
+    bool parameter_changes_pending() const { return !patch_messages_.empty(); }
+    /// patch:Set messages dropped for lack of room in the input sequence.
+    std::size_t parameter_messages_dropped() const {
+        return patch_dropped_.load(std::memory_order_relaxed);
+    }
 
     /// The plugin's presets, sorted by label.
     std::vector<PresetInfo> presets() const;
@@ -216,6 +240,8 @@ private:
     /// handed to the backend.
     void silence_outputs(std::uint32_t frames, bool all_notes_off, PortIo& io) noexcept;
     void connect_buffers();
+    /// Process thread: appends the patch messages waiting on the ring to `sequence`, at frame 0.
+    void append_patch_messages(LV2_Atom_Sequence* sequence, std::uint32_t capacity) noexcept;
     void restore(const LilvState* state);
     std::uint32_t index_of(const std::string& symbol) const;
     LV2_Atom_Sequence* sequence(std::uint32_t index) noexcept {
@@ -255,6 +281,15 @@ private:
     std::mutex instance_mutex_;
     mutable std::vector<float> saved_values_; ///< save_state's snapshot of the control values
     std::string restore_problem_;             ///< set_port_value's complaint during a restore
+
+    // Parameters: their descriptions, the input that takes patch messages, the ring of forged
+    // patch:Set atoms to it (one producer at a time), and the process thread's copy of one.
+    std::vector<ParameterInfo> parameters_;
+    std::optional<std::uint32_t> patch_port_;
+    ByteRing patch_messages_{16384};
+    std::mutex patch_producer_;
+    std::unique_ptr<std::uint64_t[]> patch_message_;
+    std::atomic<std::size_t> patch_dropped_{0};
 
     std::unique_ptr<LilvInstance, InstanceDeleter> instance_;
     bool plugin_active_ = false;

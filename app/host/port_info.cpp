@@ -56,12 +56,18 @@ std::vector<PortInfo> describe_ports(const World& world, const LilvPlugin* plugi
                              lilv_port_supports_event(plugin, port, nodes.time_position);
         info.connection_optional =
             lilv_port_has_property(plugin, port, nodes.lv2_connection_optional);
-        if (info.kind == PortKind::control && info.is_input())
+        if (info.is_input())
             if (LilvNodes* designations =
                     lilv_port_get_value(plugin, port, nodes.lv2_designation)) {
-                info.free_wheeling = lilv_nodes_contains(designations, nodes.lv2_free_wheeling);
+                info.free_wheeling = info.kind == PortKind::control &&
+                                     lilv_nodes_contains(designations, nodes.lv2_free_wheeling);
+                info.patch_messages = info.kind == PortKind::atom &&
+                                      lilv_nodes_contains(designations, nodes.lv2_control);
                 lilv_nodes_free(designations);
             }
+        if (info.kind == PortKind::atom && info.is_input() &&
+            lilv_port_supports_event(plugin, port, nodes.patch_message))
+            info.patch_messages = true;
         info.toggled = lilv_port_has_property(plugin, port, nodes.lv2_toggled);
         info.integer = lilv_port_has_property(plugin, port, nodes.lv2_integer);
         info.enumeration = lilv_port_has_property(plugin, port, nodes.lv2_enumeration);

@@ -30,8 +30,11 @@ struct PortInfo {
     std::string name;
     PortDirection direction = PortDirection::input;
     PortKind kind = PortKind::other;
-    bool midi = false;                ///< an atom port that supports midi:MidiEvent
-    bool time_position = false;       ///< an atom input that supports time:Position
+    bool midi = false;          ///< an atom port that supports midi:MidiEvent
+    bool time_position = false; ///< an atom input that supports time:Position
+    /// An atom input that takes patch:Message (the host's patch:Set of the plugin's parameters):
+    /// one that supports patch:Message or is designated lv2:control.
+    bool patch_messages = false;
     bool connection_optional = false; ///< lv2:connectionOptional
     /// A control input designated lv2:freeWheeling: the host sets it, 1 while it runs the plugin
     /// faster than real time (an offline render), and it is no setting of the user's.

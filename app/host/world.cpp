@@ -11,6 +11,7 @@
 #include <lv2/atom/atom.h>
 #include <lv2/core/lv2.h>
 #include <lv2/midi/midi.h>
+#include <lv2/patch/patch.h>
 #include <lv2/presets/presets.h>
 #include <lv2/resize-port/resize-port.h>
 #include <lv2/state/state.h>
@@ -30,10 +31,17 @@ Nodes::Nodes(LilvWorld* world)
       lv2_enumeration(lilv_new_uri(world, LV2_CORE__enumeration)),
       lv2_designation(lilv_new_uri(world, LV2_CORE__designation)),
       lv2_free_wheeling(lilv_new_uri(world, LV2_CORE__freeWheeling)),
+      lv2_control(lilv_new_uri(world, LV2_CORE__control)),
       atom_atom_port(lilv_new_uri(world, LV2_ATOM__AtomPort)),
       atom_sequence(lilv_new_uri(world, LV2_ATOM__Sequence)),
       midi_event(lilv_new_uri(world, LV2_MIDI__MidiEvent)),
       time_position(lilv_new_uri(world, LV2_TIME__Position)),
+      patch_message(lilv_new_uri(world, LV2_PATCH__Message)),
+      patch_writable(lilv_new_uri(world, LV2_PATCH__writable)),
+      rdfs_range(lilv_new_uri(world, "http://www.w3.org/2000/01/rdf-schema#range")),
+      rdfs_comment(lilv_new_uri(world, "http://www.w3.org/2000/01/rdf-schema#comment")),
+      lv2_minimum(lilv_new_uri(world, LV2_CORE__minimum)),
+      lv2_maximum(lilv_new_uri(world, LV2_CORE__maximum)),
       rsz_minimum_size(lilv_new_uri(world, LV2_RESIZE_PORT__minimumSize)),
       pset_preset(lilv_new_uri(world, LV2_PRESETS__Preset)),
       rdfs_label(lilv_new_uri(world, "http://www.w3.org/2000/01/rdf-schema#label")),
@@ -52,10 +60,17 @@ Nodes::~Nodes() {
                            lv2_enumeration,
                            lv2_designation,
                            lv2_free_wheeling,
+                           lv2_control,
                            atom_atom_port,
                            atom_sequence,
                            midi_event,
                            time_position,
+                           patch_message,
+                           patch_writable,
+                           rdfs_range,
+                           rdfs_comment,
+                           lv2_minimum,
+                           lv2_maximum,
                            rsz_minimum_size,
                            pset_preset,
                            rdfs_label,

@@ -35,10 +35,17 @@ struct Nodes {
     LilvNode* lv2_enumeration;
     LilvNode* lv2_designation;
     LilvNode* lv2_free_wheeling;
+    LilvNode* lv2_control;
     LilvNode* atom_atom_port;
     LilvNode* atom_sequence;
     LilvNode* midi_event;
     LilvNode* time_position;
+    LilvNode* patch_message;
+    LilvNode* patch_writable;
+    LilvNode* rdfs_range;
+    LilvNode* rdfs_comment;
+    LilvNode* lv2_minimum;
+    LilvNode* lv2_maximum;
     LilvNode* rsz_minimum_size;
     LilvNode* pset_preset;
     LilvNode* rdfs_label;

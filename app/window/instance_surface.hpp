@@ -14,9 +14,11 @@ namespace duet::window {
 /// queue and atomics; its presets. Used from the GUI thread, which owns the world and the instance;
 /// both must outlive the surface.
 ///
-/// Never throws from set_control(), control() or load_preset(): a refused change (the control
-/// queue is full because the audio thread is not taking changes) or a preset that does not load
-/// returns false and leaves its message in last_error().
+/// Parameters (patch:writable) go to the plugin as patch:Set and are read back from its state.
+///
+/// Never throws from set_control(), control(), set_parameter() or load_preset(): a refused change
+/// (the control queue is full because the audio thread is not taking changes) or a preset that does
+/// not load returns false and leaves its message in last_error().
 class InstanceSurface final : public ui::ControlSurface {
 public:
     InstanceSurface(host::World& world, host::JackInstance& instance);
@@ -26,6 +28,9 @@ public:
     bool set_control(std::uint32_t index, float value) override;
     float control(std::uint32_t index) const override;
     bool changes_applied() const override { return instance_.pending_control_changes() == 0; }
+    const std::vector<ui::ControlParameter>& parameters() const override { return parameters_; }
+    std::string parameter(std::size_t i) const override;
+    bool set_parameter(std::size_t i, const std::string& text) override;
     std::vector<std::string> presets() const override;
     bool load_preset(std::size_t i) override;
     bool can_bypass() const override { return true; }
@@ -39,6 +44,7 @@ public:
 private:
     host::JackInstance& instance_;
     std::vector<ui::ControlPort> ports_;
+    std::vector<ui::ControlParameter> parameters_; ///< as instance_.parameters(), in order
     std::vector<host::PresetInfo> presets_;
     std::string last_error_;
 };

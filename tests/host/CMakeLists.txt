@@ -18,7 +18,7 @@ target_link_libraries(duet_test_host PRIVATE duet_host duet_test_support duet_wa
                       GTest::gtest_main)
 add_dependencies(duet_test_host duet_lv2_accompanist duet_lv2_meter)
 # The offline backend: the project's plugins connected and run from a simulated clock.
-add_executable(duet_test_host_offline offline_graph_test.cpp)
+add_executable(duet_test_host_offline offline_graph_test.cpp parameters_test.cpp)
 target_include_directories(duet_test_host_offline PRIVATE "${PROJECT_SOURCE_DIR}/tests/plugins"
                            "${PROJECT_SOURCE_DIR}/plugins/meter.lv2")
 target_link_libraries(duet_test_host_offline PRIVATE duet_host duet_test_support duet_warnings

@@ -49,6 +49,23 @@ public:
         return true;
     }
 
+    const std::vector<ControlParameter>& parameters() const override { return parameters_; }
+    std::string parameter(std::size_t i) const override {
+        return i < parameter_values.size() ? parameter_values[i] : std::string();
+    }
+    bool set_parameter(std::size_t i, const std::string& text) override {
+        if (refuse || i >= parameters_.size())
+            return false;
+        parameter_values[i] = text;
+        parameter_sets.emplace_back(parameters_[i].uri, text);
+        return true;
+    }
+    /// Adds a parameter holding `value`.
+    void add_parameter(ControlParameter parameter, std::string value = {}) {
+        parameters_.push_back(std::move(parameter));
+        parameter_values.push_back(std::move(value));
+    }
+
     bool can_bypass() const override { return bypassable; }
     bool bypassed() const override { return bypass; }
     void set_bypassed(bool on) override { bypass = on; }
@@ -66,10 +83,13 @@ public:
     }
 
     std::vector<std::pair<std::string, float>> sets; ///< every accepted set_control, in order
-    bool refuse = false;                             ///< refuse every change
-    bool bypassable = false;                         ///< whether it offers bypass
-    bool bypass = false;                             ///< whether it is bypassed
-    bool applied = true;                             ///< what changes_applied() says
+    /// Every accepted set_parameter (URI, text), in order, and the values held, by index.
+    std::vector<std::pair<std::string, std::string>> parameter_sets;
+    std::vector<std::string> parameter_values;
+    bool refuse = false;     ///< refuse every change
+    bool bypassable = false; ///< whether it offers bypass
+    bool bypass = false;     ///< whether it is bypassed
+    bool applied = true;     ///< what changes_applied() says
 
 private:
     const ControlPort* by_index(std::uint32_t index) const {
@@ -80,6 +100,7 @@ private:
     }
 
     std::vector<ControlPort> ports_;
+    std::vector<ControlParameter> parameters_;
     std::string name_;
     std::map<std::uint32_t, float> values_;
     std::vector<std::pair<std::string, std::vector<std::pair<std::string, float>>>> presets_;

@@ -8,6 +8,7 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QLabel>
+#include <QLineEdit>
 #include <QPushButton>
 #include <QSlider>
 #include <QSpinBox>
@@ -226,6 +227,83 @@ TEST(PluginStrip, APresetLoadsAndTheInputsFollow) {
     EXPECT_EQ(strip.value_label("tempo")->text(), "60.0 BPM");
     EXPECT_TRUE(widget_of<QCheckBox>(strip, "anticipate")->isChecked());
     EXPECT_TRUE(surface.sets.empty()); // the preset set them, not the strip
+}
+
+} // namespace
+} // namespace duet::ui::test
+
+namespace duet::ui::test {
+namespace {
+
+/// The robot's address, as its TTL describes it (InstanceSurface reads it so).
+FakeSurface robot_with_address() {
+    FakeSurface surface(controls_of(robot_uri), "Duet Robot");
+    surface.add_parameter({"urn:robot#host", "Robot host", "The UR controller's address",
+                           ControlParameter::Kind::text},
+                          "192.168.1.10");
+    surface.add_parameter(
+        {"urn:robot#rtdePort", "RTDE port", "", ControlParameter::Kind::integer, 1.0, 65535.0},
+        "30004");
+    surface.add_parameter({"urn:robot#verbose", "Verbose", "", ControlParameter::Kind::toggle},
+                          "0");
+    return surface;
+}
+
+TEST(PluginStrip, ParametersAreEditedInTheirOwnRows) {
+    FakeSurface surface = robot_with_address();
+    PluginStrip strip(surface);
+    auto* host = qobject_cast<QLineEdit*>(strip.parameter_widget("urn:robot#host"));
+    auto* port = qobject_cast<QSpinBox*>(strip.parameter_widget("urn:robot#rtdePort"));
+    auto* verbose = qobject_cast<QCheckBox*>(strip.parameter_widget("urn:robot#verbose"));
+    ASSERT_NE(host, nullptr);
+    ASSERT_NE(port, nullptr);
+    ASSERT_NE(verbose, nullptr);
+    EXPECT_EQ(strip.parameter_widget("urn:robot#nothing"), nullptr);
+    EXPECT_EQ(host->text(), "192.168.1.10");
+    EXPECT_EQ(host->toolTip(), "The UR controller's address");
+    EXPECT_EQ(port->value(), 30004);
+    EXPECT_EQ(port->minimum(), 1);
+    EXPECT_EQ(port->maximum(), 65535);
+
+    // A text is sent when its editing ends, and only when it changed.
+    host->setText("ur5.lab");
+    emit host->editingFinished();
+    emit host->editingFinished();
+    port->setValue(30010);
+    verbose->setChecked(true);
+    const std::vector<std::pair<std::string, std::string>> expected{
+        {"urn:robot#host", "ur5.lab"}, {"urn:robot#rtdePort", "30010"}, {"urn:robot#verbose", "1"}};
+    EXPECT_EQ(surface.parameter_sets, expected);
+    EXPECT_TRUE(surface.sets.empty()); // no control port moved
+}
+
+TEST(PluginStrip, ParametersChangedElsewhereShowWithinASecondOfRefreshes) {
+    FakeSurface surface = robot_with_address();
+    PluginStrip strip(surface);
+    auto* host = qobject_cast<QLineEdit*>(strip.parameter_widget("urn:robot#host"));
+    ASSERT_NE(host, nullptr);
+    surface.parameter_values[0] = "10.0.0.2"; // a session restored the plugin's state
+    for (int i = 0; i < PluginStrip::kParameterRefreshEvery - 1; ++i)
+        strip.refresh();
+    EXPECT_EQ(host->text(), "192.168.1.10"); // not read back on every refresh
+    strip.refresh();
+    EXPECT_EQ(host->text(), "10.0.0.2");
+}
+
+TEST(PluginStrip, ARefusedParameterShowsThePluginsValueAgain) {
+    FakeSurface surface = robot_with_address();
+    PluginStrip strip(surface);
+    QStringList refused;
+    QObject::connect(&strip, &PluginStrip::parameter_refused,
+                     [&](const QString& label) { refused << label; });
+    surface.refuse = true;
+    auto* host = qobject_cast<QLineEdit*>(strip.parameter_widget("urn:robot#host"));
+    ASSERT_NE(host, nullptr);
+    host->setText("elsewhere");
+    emit host->editingFinished();
+    EXPECT_EQ(refused, QStringList{"Robot host"});
+    EXPECT_EQ(host->text(), "192.168.1.10");
+    EXPECT_TRUE(surface.parameter_sets.empty());
 }
 
 } // namespace

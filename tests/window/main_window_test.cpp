@@ -23,6 +23,7 @@
 #include <QGuiApplication>
 #include <QImage>
 #include <QLabel>
+#include <QLineEdit>
 #include <QPushButton>
 #include <QSettings>
 #include <QSlider>
@@ -372,6 +373,42 @@ TEST_F(MainWindowTest, PluginsAreAddedAndRemovedWithTheirConnections) {
         EXPECT_EQ(c.destination.find("Duet Accompanist"), std::string::npos) << c.destination;
     }
     EXPECT_FALSE(window.remove_plugin(7).isEmpty());
+}
+
+TEST_F(MainWindowTest, TheRobotsAddressIsEditedInItsStripAndKeptInTheSession) {
+    const std::filesystem::path file = temporary.filePath(QStringLiteral("a.json")).toStdString();
+    const std::string host_uri = "http://duet-music.org/plugins/robot#host";
+    const std::string port_uri = "http://duet-music.org/plugins/robot#rtdePort";
+    {
+        MainWindow window(window_options());
+        ASSERT_EQ(window.open_session(demo()), QString());
+        ui::PluginStrip* robot = strip(window, "Duet Robot");
+        ASSERT_NE(robot, nullptr);
+        auto* host = qobject_cast<QLineEdit*>(robot->parameter_widget(host_uri));
+        auto* port = qobject_cast<QSpinBox*>(robot->parameter_widget(port_uri));
+        ASSERT_NE(host, nullptr);
+        ASSERT_NE(port, nullptr);
+        EXPECT_EQ(port->value(), 30004);
+        host->setText(QStringLiteral("ur5.lab.example"));
+        emit host->editingFinished();
+        port->setValue(30010);
+        // The plugin takes them as patch:Set in its next period, and keeps them in its state.
+        host::JackInstance* plugin = window.rehearsal()->robot();
+        EXPECT_TRUE(eventually_shown([&] {
+            return plugin->parameter(host_uri) ==
+                       host::ParameterValue{std::string("ur5.lab.example")} &&
+                   plugin->parameter(port_uri) == host::ParameterValue{std::int32_t{30010}};
+        }));
+        ASSERT_EQ(window.save_to(file), QString());
+    }
+    MainWindow window(window_options());
+    ASSERT_EQ(window.open_file(file), QString());
+    ui::PluginStrip* robot = strip(window, "Duet Robot");
+    ASSERT_NE(robot, nullptr);
+    auto* host = qobject_cast<QLineEdit*>(robot->parameter_widget(host_uri));
+    ASSERT_NE(host, nullptr);
+    EXPECT_EQ(host->text().toStdString(), "ur5.lab.example");
+    EXPECT_EQ(qobject_cast<QSpinBox*>(robot->parameter_widget(port_uri))->value(), 30010);
 }
 
 TEST_F(MainWindowTest, TheKeyboardCalibrationReachesTheRobotAndTheSession) {

@@ -13,6 +13,7 @@ add_library(duet_ui_widgets STATIC
     meter_panel.cpp
     piano_roll_view.cpp
     plugin_strip.cpp
+    plugin_strip_parameters.cpp
     robot_panel.cpp
     value_text.cpp)
 duet_unity_build(duet_ui_widgets)

@@ -21,6 +21,11 @@ std::string ControlPort::label_of(float value) const {
     return nearest->label;
 }
 
+const std::vector<ControlParameter>& ControlSurface::parameters() const {
+    static const std::vector<ControlParameter> none;
+    return none;
+}
+
 const ControlPort* ControlSurface::find(std::string_view symbol) const {
     for (const ControlPort& port : ports())
         if (port.symbol == symbol)

@@ -36,6 +36,18 @@ struct ControlPort {
     std::string label_of(float value) const;
 };
 
+/// A parameter the plugin lets its host set (an LV2 patch:writable property: the robot's
+/// address), as the widgets edit it. Its value travels as text (see ControlSurface::parameter).
+struct ControlParameter {
+    enum class Kind { text, integer, number, toggle };
+    std::string uri;
+    std::string label;
+    std::string comment;
+    Kind kind = Kind::text;
+    double minimum = -2147483648.0; ///< of a number, when the plugin gives none: an int's range
+    double maximum = 2147483647.0;
+};
+
 /// What a widget may see and ask of one running plugin: its control ports, their current values,
 /// new input values, and its presets. Implemented by the application over its plugin host (an
 /// LV2 instance); the widgets know nothing of the host, and tests drive them through a fake.
@@ -58,6 +70,14 @@ public:
     virtual float control(std::uint32_t index) const = 0;
     /// Whether every change set so far has reached the plugin (a trigger may then drop again).
     virtual bool changes_applied() const { return true; }
+
+    /// The plugin's parameters, and their values as text: a string as it is, a number in the C
+    /// locale, a toggle "1" or "0"; empty when the plugin holds none. set_parameter() asks for
+    /// parameter `i` to take `text`; false when it was refused (it does not read as the
+    /// parameter's kind, is out of range, or the plugin is not taking changes now).
+    virtual const std::vector<ControlParameter>& parameters() const;
+    virtual std::string parameter(std::size_t /*i*/) const { return {}; }
+    virtual bool set_parameter(std::size_t /*i*/, const std::string& /*text*/) { return false; }
 
     /// The plugin's preset labels (empty: it has none), and loading preset `i` of them; false
     /// when it could not be loaded. Input values then read back through control().

@@ -98,6 +98,12 @@ PluginStrip::PluginStrip(ControlSurface& surface, QWidget* parent)
             rows_.push_back(Row{port, control_kind(port)});
             add_input(rows_.back());
         }
+    const std::vector<ControlParameter>& parameters = surface_.parameters();
+    parameter_rows_.reserve(parameters.size());
+    for (std::size_t i = 0; i < parameters.size(); ++i) {
+        parameter_rows_.push_back(ParameterRow{i, parameters[i], nullptr, {}});
+        add_parameter(parameter_rows_.back());
+    }
     bool first_output = true;
     for (const ControlPort& port : ports)
         if (port.output) {
@@ -274,6 +280,8 @@ void PluginStrip::refresh() {
             continue;
         show_input(row, value);
     }
+    if (++refreshes_ % kParameterRefreshEvery == 0)
+        refresh_parameters();
 }
 
 const PluginStrip::Row* PluginStrip::row(std::string_view symbol) const {
