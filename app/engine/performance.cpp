@@ -28,6 +28,8 @@ Performance perform(const PlayerSettings& player, const std::filesystem::path& m
     human.drift_period_bars = player.drift_period_bars;
     human.jitter = player.jitter;
     human.seed = player.seed;
+    human.accelerate_at_bar = player.accelerate_at_bar;
+    human.accelerate_by = player.accelerate_by;
     p.notes = accompany::humanize(notes, human);
     // Jitter may move the first onset before 0: the player's offsets start at 0.
     double earliest = 0.0;

@@ -85,6 +85,9 @@ public:
             fail(name, "out of range (" + format(low) + " to " + format(high) + ")");
         return v;
     }
+    double number_or(const std::string& name, double fallback, double low, double high) const {
+        return object_.contains(name) ? number(name, low, high) : fallback;
+    }
     Reader object(const std::string& name) const {
         return {field(name, json::value_t::object, "an object"), where(name), source_};
     }
@@ -194,6 +197,8 @@ Session read_session(const json& doc, const std::string& source) {
     if (player.value()["seed"].is_number_float() &&
         player.value()["seed"].get<double>() != static_cast<double>(session.player.seed))
         player.fail("seed", "not a whole number");
+    session.player.accelerate_at_bar = player.number_or("accelerate_at_bar", 0.0, 0.0, 100000.0);
+    session.player.accelerate_by = player.number_or("accelerate_by", 0.0, -0.5, 1.0);
     if (session.player.enabled && session.player.melody.empty())
         player.fail("melody", "empty, but the player is enabled");
     if (session.player.client_name.empty())
@@ -246,7 +251,9 @@ json to_json(const Session& s) {
               {"drift", s.player.drift},
               {"drift_period_bars", s.player.drift_period_bars},
               {"jitter", s.player.jitter},
-              {"seed", s.player.seed}}},
+              {"seed", s.player.seed},
+              {"accelerate_at_bar", s.player.accelerate_at_bar},
+              {"accelerate_by", s.player.accelerate_by}}},
             {"synth",
              {{"enabled", s.synth.enabled},
               {"client_name", s.synth.client_name},

@@ -55,6 +55,8 @@ struct PlayerSettings {
     double drift_period_bars = 8.0; ///< ... over a sine of this many bars
     double jitter = 0.0;            ///< Gaussian onset jitter, sd in seconds
     std::uint32_t seed = 1;         ///< jitter seed
+    double accelerate_at_bar = 0.0; ///< from this bar on (1-based, 6.5: mid-bar 6; 0: never) ...
+    double accelerate_by = 0.0;     ///< ... the tempo is suddenly this much faster (-0.3: slower)
 
     friend bool operator==(const PlayerSettings&, const PlayerSettings&) = default;
 };
@@ -93,8 +95,9 @@ struct KeyboardSettings {
 /// (array of {"uri", "name", "controls": {symbol: number}, "state": string, "bypassed": bool}),
 /// "connections" (array of {"source", "destination"}), "player", "synth", "robot", "keyboard"
 /// (objects with the fields of the structs of those names). Every field is required and typed,
-/// except a plugin's "bypassed" (false when absent: files written before it) and the robot's
-/// "piano_port" (empty when absent); unknown fields are ignored.
+/// except a plugin's "bypassed" (false when absent: files written before it), the robot's
+/// "piano_port" (empty when absent) and the player's "accelerate_at_bar" and "accelerate_by" (0,
+/// no sudden change, when absent); unknown fields are ignored.
 struct Session {
     static constexpr int format_version = 1;
 

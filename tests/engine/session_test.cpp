@@ -176,6 +176,27 @@ TEST_F(SessionFiles, ABypassedPluginRoundTripsAndAnOlderFileHasNone) {
               "plugins[1].bypassed: expected true or false, found a number");
 }
 
+TEST_F(SessionFiles, APlayersSuddenChangeRoundTripsAndAnOlderFileHasNone) {
+    Session s = example();
+    s.player.accelerate_at_bar = 6.5;
+    s.player.accelerate_by = -0.25;
+    const Session back = Session::parse(s.dump(), "accelerating");
+    EXPECT_EQ(back.player.accelerate_at_bar, 6.5);
+    EXPECT_EQ(back.player.accelerate_by, -0.25);
+    // Written before the fields existed: no sudden change.
+    nlohmann::json document = nlohmann::json::parse(s.dump());
+    document.at("player").erase("accelerate_at_bar");
+    document.at("player").erase("accelerate_by");
+    const Session parsed = Session::parse(document.dump(), "older");
+    EXPECT_EQ(parsed.player.accelerate_at_bar, 0.0);
+    EXPECT_EQ(parsed.player.accelerate_by, 0.0);
+    EXPECT_EQ(parsed.player.seed, 42u);
+    EXPECT_EQ(refusal(edited("\"accelerate_by\": 0.0", "\"accelerate_by\": 3")),
+              "player.accelerate_by: out of range (-0.5 to 1)");
+    EXPECT_EQ(refusal(edited("\"accelerate_at_bar\": 0.0", "\"accelerate_at_bar\": \"6\"")),
+              "player.accelerate_at_bar: expected a number, found a string");
+}
+
 TEST_F(SessionFiles, AMissingFieldIsNamed) {
     EXPECT_EQ(refusal(edited("\"state\": \"<urn:duet:state>", "\"stat\": \"<urn:duet:state>")),
               "plugins[1].state: missing");
