@@ -235,6 +235,7 @@ RecordedTake OfflineRehearsal::play(double tail) {
     }
     if (host::Instance* a = accompanist()) {
         take.accompanist = control_outputs(*a);
+        take.accompanist_controls = control_inputs(*a);
         const acc::BarReportReader reader(
             [this](const char* uri) { return world_->urids().map(uri); });
         for (const host::AtomEvent& e :

@@ -28,12 +28,26 @@ void apply_entry(host::Instance& instance, const PluginEntry& entry,
         instance.set_control(rob::symbols::mode, robot_mode_value(robot_mode));
 }
 
-std::map<std::string, float> control_outputs(const host::Instance& instance) {
+namespace {
+
+std::map<std::string, float> controls_where(const host::Instance& instance,
+                                            bool (*wanted)(const host::PortInfo&)) {
     std::map<std::string, float> values;
     for (const host::PortInfo& port : instance.ports())
-        if (port.kind == host::PortKind::control && port.is_output())
+        if (port.kind == host::PortKind::control && wanted(port))
             values[port.symbol] = instance.control(port.index);
     return values;
+}
+
+} // namespace
+
+std::map<std::string, float> control_outputs(const host::Instance& instance) {
+    return controls_where(instance, [](const host::PortInfo& p) { return p.is_output(); });
+}
+
+std::map<std::string, float> control_inputs(const host::Instance& instance) {
+    return controls_where(instance,
+                          [](const host::PortInfo& p) { return p.is_input() && !p.free_wheeling; });
 }
 
 std::vector<Connection> default_connections(const PatchClients& c) {

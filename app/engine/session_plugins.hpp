@@ -19,6 +19,9 @@ void apply_entry(host::Instance& instance, const PluginEntry& entry, const std::
 /// The output control values of `instance` by symbol (the meter's readings, the accompanist's
 /// bar and chord).
 std::map<std::string, float> control_outputs(const host::Instance& instance);
+/// The input control values of `instance` by symbol (the settings it plays with: the
+/// accompanist's lead, key, model ...), without the host's own lv2:freeWheeling port.
+std::map<std::string, float> control_inputs(const host::Instance& instance);
 
 /// The session's parts by their clients' names ("" for a part the session lacks).
 struct PatchClients {

@@ -174,6 +174,7 @@ RecordedTake TakeRecorder::take(jack_nframes_t start) {
     if (const host::JackInstance* meter = rehearsal_.meter())
         take.meter = Rehearsal::outputs(*meter);
     take.accompanist = Rehearsal::outputs(accompanist_of(rehearsal_));
+    take.accompanist_controls = control_inputs(accompanist_of(rehearsal_));
     take.partner_source = chords_source_;
     take.partner = std::string(name(rehearsal_.arm_link().state().partner));
     if (rehearsal_.player()) {
@@ -261,12 +262,12 @@ TakeFiles write_take(const RecordedTake& take, const std::filesystem::path& dir)
                      {"sae", metric(s.sae)},
                      {"entropy_bits", metric(s.entropy)},
                      {"per_bar", bars}};
-    json meter = json::object();
-    for (const auto& [symbol, value] : take.meter)
-        meter[symbol] = value;
-    json accompanist = json::object();
-    for (const auto& [symbol, value] : take.accompanist)
-        accompanist[symbol] = value;
+    const auto by_symbol = [](const std::map<std::string, float>& values) {
+        json out = json::object();
+        for (const auto& [symbol, value] : values)
+            out[symbol] = value;
+        return out;
+    };
     const auto optional = [](const std::optional<double>& v) {
         return v ? json(*v) : json(nullptr);
     };
@@ -315,10 +316,11 @@ TakeFiles write_take(const RecordedTake& take, const std::filesystem::path& dir)
         {"events_lost", take.events_lost},
         {"strokes", strokes},
         {"analysis", analysis},
-        {"meter", meter},
+        {"meter", by_symbol(take.meter)},
         {"meter_bars", meter_bars},
         {"accompanist_bars", accompanist_bars},
-        {"accompanist_outputs", accompanist},
+        {"accompanist_outputs", by_symbol(take.accompanist)},
+        {"accompanist_controls", by_symbol(take.accompanist_controls)},
         {"note", "bars, strokes and gaps in analysis are measured from the recorded MIDI; "
                  "meter_bars and accompanist_bars are the plugins' own messages (chords in C, "
                  "the model's key)"}};

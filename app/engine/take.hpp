@@ -25,6 +25,9 @@ struct RecordedTake {
     std::string partner;        ///< what it is ("the chords", "the arm's keys", "the piano")
     std::map<std::string, float> meter;       ///< the meter's output controls, by symbol
     std::map<std::string, float> accompanist; ///< the accompanist's output controls
+    /// The accompanist's input controls at the end: the settings it played with (its lead and
+    /// anticipation as the arm's link set them, key, model, strokes ...), by symbol.
+    std::map<std::string, float> accompanist_controls;
     double sample_rate = 48000.0;
     double bpm = 90.0;
     int beats_per_bar = 4;
@@ -110,7 +113,7 @@ struct TakeFiles {
                                 ///< of the recorded MIDI, the meter's readings and its per-bar
                                 ///< messages (meter_bars, as the meter sent them; empty when the
                                 ///< host did not hear them) and the accompanist's decisions
-                                ///< (accompanist_bars)
+                                ///< (accompanist_bars) and settings (accompanist_controls)
     std::filesystem::path wav;  ///< take.wav: both tracks through the synth; empty when the take
                                 ///< has no soundfont
 };
