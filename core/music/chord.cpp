@@ -64,6 +64,13 @@ unsigned pitch_class_mask(Chord c) noexcept {
     return mask;
 }
 
+std::optional<Chord> chord_from_pitch_class_mask(unsigned mask) noexcept {
+    for (const Chord chord : kAllChords)
+        if (pitch_class_mask(chord) == mask)
+            return chord;
+    return std::nullopt;
+}
+
 std::array<int, 3> voicing(Chord c, int octave) {
     const ChordSpelling& s = spelling(c);
     const int root = 12 * (octave + 1) + s.root;

@@ -29,6 +29,9 @@ std::array<int, 3> pitch_classes(Chord c);
 /// The chord's pitch classes as a 12-bit set (bit k: pitch class k, 0 = C); 0 for a value
 /// outside the enumeration.
 unsigned pitch_class_mask(Chord c) noexcept;
+/// The triad whose pitch classes are exactly `mask` (as pitch_class_mask gives it), if any: the
+/// notes of any voicing or doubling of it, and no other.
+std::optional<Chord> chord_from_pitch_class_mask(unsigned mask) noexcept;
 
 /// Root-position MIDI voicing with the root in the given octave (MIDI octave: C4 = 60 is octave 4),
 /// e.g. voicing(Chord::Am, 3) = {57, 60, 64}. Throws std::out_of_range when a key leaves 0..127.

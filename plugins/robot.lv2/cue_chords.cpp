@@ -1,18 +1,9 @@
 #include "cue_chords.hpp"
 
-#include <bit>
-
 namespace duet::plugins::robot {
 
 std::optional<music::Chord> triad_of(std::uint16_t mask) noexcept {
-    if (std::popcount(static_cast<unsigned>(mask)) != 3)
-        return std::nullopt;
-    int pitch[3] = {};
-    int n = 0;
-    for (int p = 0; p < 12; ++p)
-        if (mask & (1u << p))
-            pitch[n++] = p;
-    return music::chord_from_pitch_classes(pitch[0], pitch[1], pitch[2]);
+    return music::chord_from_pitch_class_mask(mask);
 }
 
 std::optional<CueGroup> CueChords::note_on(std::uint32_t frame, int note) noexcept {

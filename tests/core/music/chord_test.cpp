@@ -83,6 +83,16 @@ TEST(Chord, FromPitchClassesInAnyOrder) {
     }
 }
 
+// A set of pitch classes is a triad only when it is exactly one: the robot plays no other.
+TEST(Chord, FromPitchClassMaskIsTheInverseOfTheMask) {
+    for (Chord c : kAllChords)
+        EXPECT_EQ(chord_from_pitch_class_mask(pitch_class_mask(c)), c) << name(c);
+    EXPECT_EQ(chord_from_pitch_class_mask(0), std::nullopt);
+    EXPECT_EQ(chord_from_pitch_class_mask(1u << 0 | 1u << 4), std::nullopt); // C E
+    EXPECT_EQ(chord_from_pitch_class_mask(pitch_class_mask(Chord::C) | 1u << 11), std::nullopt);
+    EXPECT_EQ(chord_from_pitch_class_mask(1u << 2 | 1u << 6 | 1u << 9), std::nullopt); // D F# A
+}
+
 // MIDI pitches are taken mod 12: E4 G4 C5 = 64 67 72 -> 4 7 0 = C (first inversion).
 TEST(Chord, FromPitchClassesAcceptsMidiPitches) {
     EXPECT_EQ(chord_from_pitch_classes(64, 67, 72), Chord::C);
