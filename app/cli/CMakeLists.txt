@@ -12,6 +12,8 @@ target_link_libraries(duet-cli PRIVATE duet_core duet_synth duet_engine duet_war
 target_link_libraries(duet-cli PRIVATE duet_paths)
 target_link_libraries(duet-cli PRIVATE nlohmann_json::nlohmann_json)
 set_target_properties(duet-cli PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin")
+# `render` plays its sessions through the plugins, found in the build tree as installed.
+add_dependencies(duet-cli duet_lv2_accompanist duet_lv2_meter duet_lv2_robot)
 if(DUET_BUILD_TRAINING)
     add_executable(duet-train train_command.cpp $<TARGET_OBJECTS:duet_cli_shell>)
     target_link_libraries(duet-train PRIVATE duet_core duet_train duet_warnings)

@@ -30,18 +30,21 @@ namespace {
 
 constexpr const char* kUsage = R"(usage: duet-cli robot-plan TAKE.json [options]
 
-Plans the robot's motion for a take written by `duet-cli render` (its OUT.json): every stroke's cue
-reaches the robot the take's lead before its chord must sound, and the robot's own control loop
-(planner, inverse kinematics, supervisory MPC, safety limiter) drives a simulated UR5 whose
-fingertips press a simulated keyboard. Writes into DIR:
+Plans the robot's motion for a take (the take.json of `duet-cli render` or of a rehearsal): every
+stroke the take's partner sounded (its "strokes": the arm's keys, or the chords without an arm) is
+a chord the robot must sound at that time, its cue reaching the robot the accompanist's lead
+earlier (its "accompanist_controls"), and the robot's own control loop (planner, inverse
+kinematics, supervisory MPC, safety limiter) drives a simulated UR5 whose fingertips press a
+simulated keyboard. A stroke whose keys make none of the seven triads of C is left out (the arm
+plays none). Writes into DIR:
   joints.csv          per servo period: the commanded and the simulated joints (rad), the
                       reference along the keyboard and above the keys, the simulated hand (m)
   keys.csv            per stroke: chord, intended time, key contact per finger, error
   robot_plan.json     the summary: leads, key-contact error (mean and max), faults, limits
   joint_angles.png    the six joint angles over time (built with Qt 6 Charts)
   keyboard_path.png   the hand's path along the keyboard with the chord nodes
-and prints the summary. Render the take with --anticipate and --lead at least the robot's required
-lead (printed here) for every stroke to sound on time.
+and prints the summary. A take rendered with the arm in the chain (render's default) was cued with
+the lead the arm asked for; one rendered with --no-arm has lead 0, and every stroke is late.
 
 options:
   -o, --output DIR        output folder (default: TAKE without .json, plus "-robot")
@@ -137,7 +140,7 @@ int robot_plan(std::span<char* const> argv) {
         return 0;
     }
     if (args.positional().size() != 1)
-        throw UsageError("robot-plan takes one take file (OUT.json of duet-cli render)\n\n" +
+        throw UsageError("robot-plan takes one take file (take.json of duet-cli render)\n\n" +
                          std::string(kUsage));
     const std::filesystem::path take_path = args.positional().front();
     const auto output = args.value("-o") ? args.value("-o") : args.value("--output");
@@ -209,6 +212,7 @@ int robot_plan(std::span<char* const> argv) {
         {"lead",
          {{"take", take.lead}, {"stroke", sim.stroke_lead}, {"required", sim.required_lead}}},
         {"strokes_planned", sim.strokes.size()},
+        {"strokes_not_triads", take.not_triads},
         {"strokes_sounded", sim.strokes_sounded},
         {"late_strokes", sim.late_strokes},
         {"stray_notes", sim.stray_notes},
@@ -244,6 +248,10 @@ int robot_plan(std::span<char* const> argv) {
                 settings.servo.gain, sim.samples.size());
     std::printf("sounded %d of %zu strokes (%d planned late, %d stray notes)\n",
                 sim.strokes_sounded, sim.strokes.size(), sim.late_strokes, sim.stray_notes);
+    if (take.not_triads > 0)
+        std::printf("left out %zu strokes of the take: their keys make none of the arm's seven "
+                    "triads of C\n",
+                    take.not_triads);
     if (sim.mean_abs_error)
         std::printf("key contact vs intended: mean |error| %.2f ms, max |error| %.2f ms\n",
                     *sim.mean_abs_error * 1000.0, *sim.max_abs_error * 1000.0);

@@ -1,6 +1,10 @@
 #include "robot/take_cues.hpp"
 
+#include "music/chord.hpp"
+
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -23,6 +27,31 @@ double time_value(const json& v, const std::string& source, const std::string& w
     return t;
 }
 
+/// The pitch classes of a stroke's keys as a 12-bit set.
+unsigned key_mask(const json& keys, const std::string& source, const std::string& where) {
+    if (!keys.is_array())
+        throw TakeCuesError(source, where + ".keys is missing or not an array");
+    unsigned mask = 0;
+    for (const json& key : keys) {
+        if (!key.is_number_integer() || key.get<std::int64_t>() < 0 ||
+            key.get<std::int64_t>() > 127)
+            throw TakeCuesError(source, where + ".keys holds something not a MIDI note 0..127");
+        mask |= 1u << (key.get<int>() % 12);
+    }
+    return mask;
+}
+
+double take_lead(const json& doc, const std::string& source) {
+    const auto controls = doc.find("accompanist_controls");
+    if (controls == doc.end() || !controls->is_object())
+        throw TakeCuesError(source, "no \"accompanist_controls\" object (not a take.json of "
+                                    "duet-cli render or of a rehearsal)");
+    const auto lead = controls->find("lead");
+    if (lead == controls->end())
+        throw TakeCuesError(source, "no \"accompanist_controls.lead\"");
+    return time_value(*lead, source, "accompanist_controls.lead");
+}
+
 } // namespace
 
 TakeCues parse_take_cues(std::string_view text, const std::string& source) {
@@ -31,48 +60,34 @@ TakeCues parse_take_cues(std::string_view text, const std::string& source) {
         throw TakeCuesError(source, "not JSON");
     if (!doc.is_object())
         throw TakeCuesError(source, "not a take (the top level is not an object)");
-    const auto settings = doc.find("settings");
-    if (settings == doc.end() || !settings->is_object())
-        throw TakeCuesError(source, "no \"settings\" object");
-    const auto lead = settings->find("lead");
-    if (lead == settings->end())
-        throw TakeCuesError(source, "no \"settings.lead\"");
     TakeCues out;
-    out.lead = time_value(*lead, source, "settings.lead");
-    const auto bars = doc.find("bars");
-    if (bars == doc.end() || !bars->is_array())
-        throw TakeCuesError(source, "no \"bars\" array");
+    out.lead = take_lead(doc, source);
+    const auto strokes = doc.find("strokes");
+    if (strokes == doc.end() || !strokes->is_array())
+        throw TakeCuesError(source, "no \"strokes\" array");
+    if (strokes->size() > 100000)
+        throw TakeCuesError(source, "more than 100,000 strokes");
     double last = -1.0;
-    for (std::size_t b = 0; b < bars->size(); ++b) {
-        const json& bar = (*bars)[b];
-        const std::string where = "bars[" + std::to_string(b) + "]";
-        if (!bar.is_object())
+    for (std::size_t i = 0; i < strokes->size(); ++i) {
+        const json& stroke = (*strokes)[i];
+        const std::string where = "strokes[" + std::to_string(i) + "]";
+        if (!stroke.is_object())
             throw TakeCuesError(source, where + " is not an object");
-        const auto played = bar.find("played");
-        if (played == bar.end() || !played->is_boolean())
-            throw TakeCuesError(source, where + ".played is missing or not true/false");
-        if (!played->get<bool>())
+        const auto time = stroke.find("time");
+        if (time == stroke.end())
+            throw TakeCuesError(source, where + ".time is missing");
+        const double t = time_value(*time, source, where + ".time");
+        if (t < last)
+            throw TakeCuesError(source, where + ".time: strokes out of time order");
+        last = t;
+        const auto keys = stroke.find("keys");
+        const auto chord = music::chord_from_pitch_class_mask(
+            key_mask(keys == stroke.end() ? json() : *keys, source, where));
+        if (!chord) {
+            ++out.not_triads;
             continue;
-        const auto chord = bar.find("chord");
-        if (chord == bar.end() || !chord->is_string())
-            throw TakeCuesError(source, where + ".chord is missing or not a name");
-        const auto c = music::chord_from_name(chord->get<std::string>());
-        if (!c)
-            throw TakeCuesError(source, where + ".chord \"" + chord->get<std::string>() +
-                                            "\" is not one of C Dm Em F G Am Bdim");
-        const auto times = bar.find("stroke_times");
-        if (times == bar.end() || !times->is_array())
-            throw TakeCuesError(source, where + ".stroke_times is missing or not an array");
-        for (std::size_t i = 0; i < times->size(); ++i) {
-            const double t =
-                time_value((*times)[i], source, where + ".stroke_times[" + std::to_string(i) + "]");
-            if (t < last)
-                throw TakeCuesError(source, where + ".stroke_times: strokes out of time order");
-            last = t;
-            if (out.cues.size() >= 100000)
-                throw TakeCuesError(source, "more than 100,000 strokes");
-            out.cues.push_back({std::max(0.0, t - out.lead), {*c, t}});
         }
+        out.cues.push_back({std::max(0.0, t - out.lead), {*chord, t}});
     }
     return out;
 }

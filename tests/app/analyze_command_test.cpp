@@ -53,17 +53,18 @@ QImage load(const fs::path& path) {
 }
 #endif
 
-/// Renders Ode to Joy (melody and accompaniment, no WAV) into `dir`; returns the take.
+/// Renders Ode to Joy (melody and the accompanist's chords, no arm, no WAV) into `dir`; returns
+/// the take.
 fs::path rendered_take(const fs::path& dir) {
     fs::remove_all(dir);
     fs::create_directories(dir);
     const auto log = dir / "render.log";
     EXPECT_EQ(run_cli("render " + quoted(test::resource("melodies/ode_to_joy.mid")) + " -o " +
-                          quoted(dir / "ode") + " --no-wav",
+                          quoted(dir / "ode") + " --no-wav --no-arm",
                       log),
               0)
         << read_text(log);
-    return dir / "ode.mid";
+    return dir / "ode" / "take.mid";
 }
 
 TEST(AnalyzeCommand, RenderedTakeGetsNumbersAndFourPlots) {

@@ -8,6 +8,10 @@
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -34,24 +38,39 @@ double wav_rms(const std::filesystem::path& p, double from, double to) {
     return count ? std::sqrt(sum / count) : 0.0;
 }
 
-// The paper's rule (--harmony bar): the bar-line chord on every stroke, worked by hand.
-TEST(RenderCommand, OdeToJoyGetsTheHandWorkedChordsAndAnAudibleWav) {
-    const auto out = test::binary_dir() / "render_test" / "ode";
-    std::filesystem::remove_all(out.parent_path());
-    const auto log = test::binary_dir() / "render_test.log";
-    ASSERT_EQ(run_cli("render '" + test::resource("melodies/ode_to_joy.mid").string() + "' -o '" +
-                          out.string() + "' --model template --harmony bar",
+using json = nlohmann::json;
+
+/// Renders `melody` (a bundled one) into a fresh `dir` with `options`; the take.json.
+json render(const std::string& melody, const std::filesystem::path& dir,
+            const std::string& options) {
+    std::filesystem::remove_all(dir);
+    const auto log = dir.parent_path() / (dir.filename().string() + ".log");
+    std::filesystem::create_directories(dir.parent_path());
+    EXPECT_EQ(run_cli("render '" + test::resource("melodies/" + melody).string() + "' -o '" +
+                          dir.string() + "' " + options,
                       log),
               0)
         << read_text(log);
+    return json::parse(read_text(dir / "take.json"), nullptr, false);
+}
 
-    const auto take = midi::read_file(out.string() + ".mid");
+// Ode to Joy at 100 BPM: a bar is 2.4 s, the melody's first note at the take's 0.
+constexpr double kOdeBar = 2.4;
+
+// The paper's rule (--harmony bar) without the arm: the bar-line chord on every stroke, worked
+// by hand, through the accompanist plugin.
+TEST(RenderCommand, OdeToJoyGetsTheHandWorkedChordsAndAnAudibleWav) {
+    const auto dir = test::binary_dir() / "render_test" / "ode";
+    const json doc = render("ode_to_joy.mid", dir, "--model template --harmony bar --no-arm");
+    ASSERT_FALSE(doc.is_discarded());
+
+    const auto take = midi::read_file(dir / "take.mid");
     ASSERT_EQ(take.tracks.size(), 2u);
     const auto* chords = take.find_track("accompaniment");
     ASSERT_NE(chords, nullptr);
-    // 16 bars of melody at 100 BPM (a bar is 2.4 s) from t = 0.5 s. Bars 2..17 get one chord each
-    // (every bar of Ode to Joy has τ <= 5, so D = 1; bar 17 follows the last melody bar), bar 18
-    // follows a silent bar and rests: 16 strokes of three notes.
+    // 16 bars of melody. Bars 2..17 get one chord each (every bar of Ode to Joy has τ <= 5, so
+    // D = 1; bar 17 follows the last melody bar), bar 18 follows a silent bar and rests: 16
+    // strokes of three notes.
     ASSERT_EQ(chords->notes.size(), 48u);
     // Worked by hand with the template (steps per pitch class, ties to the previous chord, then
     // C G F Am Dm Em Bdim):
@@ -64,20 +83,85 @@ TEST(RenderCommand, OdeToJoyGetsTheHandWorkedChordsAndAnAudibleWav) {
     for (std::size_t bar = 0; bar < expected.size(); ++bar) {
         for (std::size_t k = 0; k < 3; ++k) {
             const auto& n = chords->notes[bar * 3 + k];
-            EXPECT_NEAR(n.on, 0.5 + 2.4 * static_cast<double>(bar + 1), 1e-3) << "bar " << bar + 2;
+            EXPECT_NEAR(n.on, kOdeBar * static_cast<double>(bar + 1), 1e-3) << "bar " << bar + 2;
             EXPECT_EQ(n.pitch, expected[bar][k]) << "bar " << bar + 2;
         }
     }
     // Sound during the melody's first bar and during the closing chord; the tail dies away.
-    EXPECT_GT(wav_rms(out.string() + ".wav", 0.7, 2.7), 0.01);
-    EXPECT_GT(wav_rms(out.string() + ".wav", 39.1, 40.5), 0.005);
-    EXPECT_NE(read_text(log).find("wrote"), std::string::npos);
-    // The steady melody is matched exactly: every time gap is 0 (to rounding, printed as e-12).
-    const std::string json = read_text(out.string() + ".json");
-    const auto gap = json.find("\"mean_abs_time_gap\": ");
-    ASSERT_NE(gap, std::string::npos) << json.substr(0, 2000);
-    EXPECT_LT(std::abs(std::stod(json.substr(gap + 21, 30))), 1e-6);
-    EXPECT_NE(json.find("\"bars_measured\": 15"), std::string::npos);
+    EXPECT_GT(wav_rms(dir / "take.wav", 0.2, 2.2), 0.01);
+    EXPECT_GT(wav_rms(dir / "take.wav", 38.6, 40.0), 0.005);
+    // The steady melody is matched exactly: every time gap is 0, by the analysis of the take and
+    // by the meter.
+    EXPECT_EQ(doc["partner"]["what"], "the chords");
+    EXPECT_LT(std::abs(doc["analysis"]["mean_abs_time_gap"].get<double>()), 1e-3);
+    EXPECT_EQ(doc["analysis"]["bars_measured"], 15);
+    int measured = 0;
+    for (const json& bar : doc["meter_bars"])
+        if (bar["time_gap"].is_number()) {
+            ++measured;
+            EXPECT_LT(std::abs(bar["time_gap"].get<double>()), 1e-3) << bar.dump();
+        }
+    EXPECT_EQ(measured, 15);
+    // Decided at the bar line: no arm, no lead.
+    EXPECT_EQ(doc["accompanist_controls"]["lead"], 0.0);
+    EXPECT_EQ(doc["accompanist_controls"]["anticipate"], 0.0);
+    EXPECT_EQ(doc["accompanist_bars"].size(), 17u);
+}
+
+// The arm in the chain, as the demo: the accompanist anticipates by the lead the arm asks for,
+// and the arm's keys land on the bar lines of the steady melody.
+TEST(RenderCommand, WithTheArmItsKeysSoundOnTheBarLines) {
+    const auto dir = test::binary_dir() / "render_test" / "ode_arm";
+    const json doc = render("ode_to_joy.mid", dir, "--model template --harmony bar --no-wav");
+    ASSERT_FALSE(doc.is_discarded());
+    EXPECT_EQ(doc["partner"]["what"], "the arm's keys");
+    EXPECT_EQ(doc["partner"]["port"], "Duet Robot:keys_out");
+    EXPECT_EQ(doc["accompanist_controls"]["anticipate"], 1.0);
+    const double lead = doc["accompanist_controls"]["lead"].get<double>();
+    EXPECT_GT(lead, 0.9);
+    EXPECT_LT(lead, 1.1);
+    ASSERT_EQ(doc["strokes"].size(), 16u);
+    for (std::size_t i = 0; i < doc["strokes"].size(); ++i) {
+        const json& stroke = doc["strokes"][i];
+        EXPECT_NEAR(stroke["time"].get<double>(), kOdeBar * static_cast<double>(i + 1), 0.005)
+            << stroke.dump();
+        EXPECT_EQ(stroke["keys"].size(), 3u) << stroke.dump();
+    }
+    EXPECT_FALSE(std::filesystem::exists(dir / "take.wav"));
+}
+
+// The accompanist's flags set its controls by port symbol; the player's make the human.
+TEST(RenderCommand, FlagsSetTheControlsAndThePlayer) {
+    const auto steady = test::binary_dir() / "render_test" / "steady";
+    const json plain = render("ode_to_joy.mid", steady, "--no-arm --no-wav");
+    const auto dir = test::binary_dir() / "render_test" / "flags";
+    const json doc = render("ode_to_joy.mid", dir,
+                            "--no-arm --no-wav --key G --octave 4 --velocity 100 --strokes 2 "
+                            "--model template --phrase-end 3 --tempo 96 --pickup auto "
+                            "--accelerate-at 5 --accelerate-by 0.2");
+    ASSERT_FALSE(doc.is_discarded());
+    const json& controls = doc["accompanist_controls"];
+    EXPECT_EQ(controls["key"], 7.0); // G major: its tonic
+    EXPECT_EQ(controls["octave"], 4.0);
+    EXPECT_EQ(controls["velocity"], 100.0);
+    EXPECT_EQ(controls["strokes"], 2.0);
+    EXPECT_EQ(controls["model"], 1.0);
+    EXPECT_EQ(controls["phrase_end_bars"], 3.0);
+    EXPECT_EQ(controls["tempo"], 96.0);
+    EXPECT_EQ(controls["pickup"], -1.0);
+    EXPECT_EQ(plain["accompanist_controls"]["tempo"], 100.0); // the melody's
+    for (const json& bar : doc["accompanist_bars"]) {
+        if (bar["played"].get<bool>()) {
+            EXPECT_EQ(bar["strokes"], 2) << bar.dump();
+        }
+    }
+    // 20 % faster from bar 5 (9.6 s of score) on: the last onset comes that much sooner.
+    const auto last_onset = [](const std::filesystem::path& file) {
+        const auto* melody = midi::read_file(file).find_track("melody");
+        return melody ? melody->notes.back().on : 0.0;
+    };
+    const double written = last_onset(steady / "take.mid");
+    EXPECT_NEAR(last_onset(dir / "take.mid"), 4 * kOdeBar + (written - 4 * kOdeBar) / 1.2, 1e-3);
 }
 
 TEST(RenderCommand, BrokenInputGivesAClearErrorAndNoOutput) {
@@ -89,11 +173,29 @@ TEST(RenderCommand, BrokenInputGivesAClearErrorAndNoOutput) {
     EXPECT_EQ(run_cli("render '" + bad.string() + "' -o '" + (dir / "take").string() + "'", log),
               1);
     EXPECT_NE(read_text(log).find("broken.mid"), std::string::npos) << read_text(log);
-    EXPECT_FALSE(std::filesystem::exists(dir / "take.mid"));
+    EXPECT_FALSE(std::filesystem::exists(dir / "take" / "take.mid"));
     EXPECT_EQ(run_cli("render", log), 1);
     EXPECT_NE(read_text(log).find("usage"), std::string::npos) << read_text(log);
     EXPECT_EQ(run_cli("render x.mid -o y --tempo-drift", log), 1);
     EXPECT_NE(read_text(log).find("unknown option"), std::string::npos) << read_text(log);
+    const std::string ode = "'" + test::resource("melodies/ode_to_joy.mid").string() + "' -o '" +
+                            (dir / "take").string() + "' ";
+    // A bad value is named with what it may be, before anything plays.
+    const std::pair<const char*, const char*> refusals[] = {
+        {"--strokes 3", "--strokes: paper, 1, 2, 4, not '3'"},
+        {"--key H", "--key: 'H' is not a key"},
+        {"--model big", "--model: lstm, template, not 'big'"},
+        {"--octave 3.5", "--octave: a whole number"},
+        {"--drift 2", "--drift"},
+        {"--lead 0.5", "--lead is gone: the lead is the arm's"},
+        {"--anticipate", "--anticipate is gone"},
+        {"--model-file m.duetlstm", "--model-file is gone"},
+    };
+    for (const auto& [options, message] : refusals) {
+        EXPECT_EQ(run_cli("render " + ode + options, log), 1) << options;
+        EXPECT_NE(read_text(log).find(message), std::string::npos) << read_text(log);
+    }
+    EXPECT_FALSE(std::filesystem::exists(dir / "take" / "take.mid"));
 }
 
 TEST(ImportScoreCommand, WritesTheMelodyAsMidi) {

@@ -1,4 +1,5 @@
-// duet-cli robot-plan on a take rendered by duet-cli render, run as a user runs them.
+// duet-cli robot-plan on a take rendered by duet-cli render (its take.json), run as a user runs
+// them.
 #include "cli_runner.hpp"
 #include "support/paths.hpp"
 
@@ -46,16 +47,15 @@ TEST(RobotPlanCommand, PlansARenderedTakeAndItsSummaryMatchesItsFiles) {
     fs::remove_all(dir);
     fs::create_directories(dir);
     const fs::path take = dir / "twinkle";
-    // The robot needs about 0.964 s of lead at 125 Hz (its stroke, the longest chord switch and a
-    // period).
+    // Rendered with the arm in the chain: cued with the lead it asked for (about 0.97 s at 125 Hz:
+    // its stroke, the longest chord switch, a control cycle and a period).
     ASSERT_EQ(run_cli("render '" + test::resource("melodies/twinkle_twinkle.mid").string() +
-                          "' -o '" + take.string() +
-                          "' --model template --anticipate --lead 0.97 --no-wav",
+                          "' -o '" + take.string() + "' --model template --no-wav",
                       dir / "render.log"),
               0)
         << read_text(dir / "render.log");
     const fs::path out = dir / "plan";
-    ASSERT_EQ(run_cli("robot-plan '" + take.string() + ".json' -o '" + out.string() +
+    ASSERT_EQ(run_cli("robot-plan '" + (take / "take.json").string() + "' -o '" + out.string() +
                           "' --plot-width 640 --plot-height 360",
                       dir / "plan.log"),
               0)
@@ -64,18 +64,19 @@ TEST(RobotPlanCommand, PlansARenderedTakeAndItsSummaryMatchesItsFiles) {
     EXPECT_NE(log.find("no fault"), std::string::npos) << log;
     EXPECT_NE(log.find("limit violations: 0"), std::string::npos) << log;
 
-    const json rendered = json::parse(read_text(take.string() + ".json"));
+    // The strokes the arm sounded in the take are the times the plan must meet.
+    const json rendered = json::parse(read_text(take / "take.json"));
     std::vector<double> intended;
-    for (const json& bar : rendered["bars"])
-        if (bar["played"].get<bool>())
-            for (const json& t : bar["stroke_times"])
-                intended.push_back(t.get<double>());
+    for (const json& stroke : rendered["strokes"])
+        intended.push_back(stroke["time"].get<double>());
     ASSERT_FALSE(intended.empty());
+    const double lead = rendered["accompanist_controls"]["lead"].get<double>();
 
     const json summary = json::parse(read_text(out / "robot_plan.json"));
     EXPECT_EQ(summary["rate_hz"], 125);
-    EXPECT_DOUBLE_EQ(summary["lead"]["take"].get<double>(), 0.97);
-    EXPECT_LE(summary["lead"]["required"].get<double>(), 0.97);
+    EXPECT_DOUBLE_EQ(summary["lead"]["take"].get<double>(), lead);
+    EXPECT_LE(summary["lead"]["required"].get<double>(), lead);
+    EXPECT_EQ(summary["strokes_not_triads"], 0);
     EXPECT_EQ(summary["strokes_planned"].get<std::size_t>(), intended.size());
     EXPECT_EQ(summary["strokes_sounded"].get<std::size_t>(), intended.size());
     EXPECT_EQ(summary["late_strokes"], 0);
@@ -126,22 +127,23 @@ TEST(RobotPlanCommand, AShortLeadIsReportedLate) {
     fs::remove_all(dir);
     fs::create_directories(dir);
     const fs::path take = dir / "ode";
+    // Without the arm the chords are decided at the bar line: lead 0.
     ASSERT_EQ(run_cli("render '" + test::resource("melodies/ode_to_joy.mid").string() + "' -o '" +
-                          take.string() + "' --model template --no-wav",
+                          take.string() + "' --model template --no-wav --no-arm",
                       dir / "render.log"),
               0)
         << read_text(dir / "render.log");
-    ASSERT_EQ(
-        run_cli("robot-plan '" + take.string() + ".json' --no-plots --rate 500", dir / "plan.log"),
-        0)
+    ASSERT_EQ(run_cli("robot-plan '" + (take / "take.json").string() + "' --no-plots --rate 500",
+                      dir / "plan.log"),
+              0)
         << read_text(dir / "plan.log");
-    const json summary = json::parse(read_text(dir / "ode-robot" / "robot_plan.json"));
+    const json summary = json::parse(read_text(take / "take-robot" / "robot_plan.json"));
     EXPECT_EQ(summary["rate_hz"], 500);
     EXPECT_EQ(summary["lead"]["take"], 0.0);
     EXPECT_EQ(summary["late_strokes"], summary["strokes_planned"]);
     EXPECT_GT(summary["contact_error"]["mean_abs"].get<double>(), 0.25);
     EXPECT_FALSE(summary["plots"]["written"].get<bool>());
-    EXPECT_FALSE(fs::exists(dir / "ode-robot" / "joint_angles.png"));
+    EXPECT_FALSE(fs::exists(take / "take-robot" / "joint_angles.png"));
 }
 
 TEST(RobotPlanCommand, RefusesBadInputWithAClearMessage) {
@@ -153,10 +155,17 @@ TEST(RobotPlanCommand, RefusesBadInputWithAClearMessage) {
     EXPECT_NE(read_text(dir / "a.log").find("not JSON"), std::string::npos)
         << read_text(dir / "a.log");
     std::ofstream(dir / "chord.json")
-        << R"({"settings": {"lead": 1}, "bars": [{"played": true, "chord": "H", "stroke_times": [1]}]})";
+        << R"({"accompanist_controls": {"lead": 1}, "strokes": [{"time": 1, "keys": "C"}]})";
     EXPECT_NE(run_cli("robot-plan '" + (dir / "chord.json").string() + "'", dir / "b.log"), 0);
-    EXPECT_NE(read_text(dir / "b.log").find("is not one of"), std::string::npos)
+    EXPECT_NE(read_text(dir / "b.log").find("strokes[0].keys is missing or not an array"),
+              std::string::npos)
         << read_text(dir / "b.log");
+    // The engine-only render's OUT.json: named as not a take.
+    std::ofstream(dir / "old.json") << R"({"settings": {"lead": 1}, "bars": []})";
+    EXPECT_NE(run_cli("robot-plan '" + (dir / "old.json").string() + "'", dir / "e.log"), 0);
+    EXPECT_NE(read_text(dir / "e.log").find("no \"accompanist_controls\" object"),
+              std::string::npos)
+        << read_text(dir / "e.log");
     EXPECT_NE(
         run_cli("robot-plan '" + (dir / "chord.json").string() + "' --rate 200", dir / "c.log"), 0);
     EXPECT_NE(read_text(dir / "c.log").find("--rate"), std::string::npos);

@@ -1,9 +1,9 @@
 // The bar is never lost on the bundled melodies under a strongly drifting human: the chord stroke
 // nearest each of the human's TRUE downbeats (the performed onset of the note written on beat 1)
 // is measured against it, in the human's beats there (a quarter beat off is a miss, half a beat
-// off a lost beat). The CLI's |TG| (duet-cli render) measures against the
-// engine's own bar lines, so a chord a beat late on the engine's bar line of a bar it numbered one
-// beat off looks fine there; here the known answer is the human's. Each take is the real engine
+// off a lost beat). A take's |TG| (the meter's, in the take of duet-cli render) measures against
+// a bar grid of its own, so a chord a beat late on a bar that grid numbered one beat off looks
+// fine there; here the known answer is the human's. Each take is the real engine
 // (one stroke on each downbeat, no corrections) fed the melody bent by accompany::humanize with a
 // ±20 % sine drift over 8 bars and 15 ms of Gaussian onset jitter, seeds 1..5, at lead 0 (the
 // decision at the bar line) and anticipating at lead 0.99 (the chord committed 0.99 s before the

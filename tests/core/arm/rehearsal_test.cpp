@@ -1,9 +1,9 @@
-// A whole rehearsal in real time: a bundled melody accompanied by the real engine (offline, as
-// `duet-cli render --anticipate` does), its cue stream sent as it would arrive live to the arm
-// driver in robot mode, over the real RTDE client, to an emulated UR controller on loopback.
-// Every chord must be struck by the emulated hand with no protective stop and no limit tripped;
-// the test reports how the command stream met the controller's clock and how far each stroke
-// landed from its time.
+// A whole rehearsal in real time: a bundled melody accompanied by the real engine (offline,
+// anticipating, as the accompanist plugin does with the arm in the chain), its cue stream sent as
+// it would arrive live to the arm driver in robot mode, over the real RTDE client, to an emulated
+// UR controller on loopback. Every chord must be struck by the emulated hand with no protective
+// stop and no limit tripped; the test reports how the command stream met the controller's clock and
+// how far each stroke landed from its time.
 #include "../robot/limiter_fixture.hpp"
 #include "../robot/rendered_take.hpp"
 #include "arm/arm_driver.hpp"

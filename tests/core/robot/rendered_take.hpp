@@ -24,9 +24,9 @@ struct Take {
     std::vector<double> chord_onsets; ///< the chord stream's strokes (when they should sound)
 };
 
-/// Accompanies the melody as `duet-cli render --model template --anticipate --lead LEAD` does
-/// (the melody from t = 0.5 s) and decodes the cue stream: the three note-ons of a cue name its
-/// chord, which must sound `lead` later.
+/// Accompanies the melody with the bare engine (template model, anticipating at `lead`, the
+/// melody from t = 0.5 s), as the accompanist plugin does with the arm in the chain, and decodes
+/// the cue stream: the three note-ons of a cue name its chord, which must sound `lead` later.
 inline Take render(const std::string& melody, double lead) {
     const auto seq = midi::read_file(duet::test::resource("melodies/" + melody + ".mid"));
     const midi::Track* track = seq.find_track("melody");
