@@ -78,7 +78,7 @@ The player, a simulated human (the session's otherwise):
   --seed N                jitter seed (default 1)
 The host:
   -o, --output DIR        the take's folder (required)
-  --period FRAMES         frames a period, 16..8192 (default 256)
+  --period FRAMES         the host's period (block length), 16..8192 frames (default 256)
   --sample-rate HZ        (default 48000)
   --tail S                s run on after the melody's last note (default 4)
   --no-wav                write MIDI and JSON only

@@ -164,6 +164,32 @@ TEST(RenderCommand, FlagsSetTheControlsAndThePlayer) {
     EXPECT_NEAR(last_onset(dir / "take.mid"), 4 * kOdeBar + (written - 4 * kOdeBar) / 1.2, 1e-3);
 }
 
+// The demo session (and a session file) takes the same flags: its accompanist's controls.
+TEST(RenderCommand, TheDemoTakesTheFlagsToo) {
+    const auto dir = test::binary_dir() / "render_test" / "demo";
+    std::filesystem::remove_all(dir);
+    const auto log = test::binary_dir() / "render_test" / "demo.log";
+    ASSERT_EQ(
+        run_cli("render --demo -o '" + dir.string() + "' --no-wav --model template --strokes 1",
+                log),
+        0)
+        << read_text(log);
+    const json doc = json::parse(read_text(dir / "take.json"), nullptr, false);
+    ASSERT_FALSE(doc.is_discarded());
+    EXPECT_EQ(doc["partner"]["what"], "the arm's keys");
+    EXPECT_EQ(doc["accompanist_controls"]["model"], 1.0);
+    EXPECT_EQ(doc["accompanist_controls"]["strokes"], 1.0);
+    EXPECT_NE(doc["source"].get<std::string>().find("ode_to_joy"), std::string::npos);
+
+    const auto missing = test::binary_dir() / "render_test" / "no-such-session.json";
+    EXPECT_EQ(run_cli("render --session '" + missing.string() + "' -o '" + dir.string() + "'", log),
+              1);
+    EXPECT_NE(read_text(log).find("no-such-session.json"), std::string::npos) << read_text(log);
+    EXPECT_EQ(run_cli("render --demo --session '" + missing.string() + "' -o x", log), 1);
+    EXPECT_NE(read_text(log).find("--session or --demo, not both"), std::string::npos)
+        << read_text(log);
+}
+
 TEST(RenderCommand, BrokenInputGivesAClearErrorAndNoOutput) {
     const auto dir = test::binary_dir() / "render_test_bad";
     std::filesystem::create_directories(dir);
