@@ -157,8 +157,9 @@ TEST(RenderCommand, FlagsSetTheControlsAndThePlayer) {
     }
     // 20 % faster from bar 5 (9.6 s of score) on: the last onset comes that much sooner.
     const auto last_onset = [](const std::filesystem::path& file) {
-        const auto* melody = midi::read_file(file).find_track("melody");
-        return melody ? melody->notes.back().on : 0.0;
+        const midi::Sequence take = midi::read_file(file); // kept while its track is read
+        const auto* melody = take.find_track("melody");
+        return melody && !melody->notes.empty() ? melody->notes.back().on : 0.0;
     };
     const double written = last_onset(steady / "take.mid");
     EXPECT_NEAR(last_onset(dir / "take.mid"), 4 * kOdeBar + (written - 4 * kOdeBar) / 1.2, 1e-3);
