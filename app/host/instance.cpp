@@ -54,7 +54,7 @@ Instance::Instance(World& world, const std::string& uri, double sample_rate,
       ports_(describe_ports(world, plugin_)),
       thread_safe_restore_(
           lilv_plugin_has_feature(plugin_, world.nodes().state_thread_safe_restore)),
-      log_(name_, world.urids(), options_.log_sink),
+      log_(name_, world.urids(), options_.log_sink), worker_(options_.worker_queue),
       controls_(std::max<std::size_t>(options_.control_queue, 1)) {
     UridMap& urids = world_.urids();
     atom_urids_ = {
@@ -68,6 +68,10 @@ Instance::Instance(World& world, const std::string& uri, double sample_rate,
             patch_port_ = port.index;
     patch_message_ = std::make_unique<std::uint64_t[]>(kPatchMessageBytes / 8);
 
+    if (options_.atom_input_offset != 0 && options_.atom_input_offset != 4)
+        throw HostError("LV2 plugin '" + name_ + "' <" + uri_ + ">: atom inputs can begin 0 or 4 " +
+                        "bytes into their buffers, not " +
+                        std::to_string(options_.atom_input_offset));
     const std::size_t count = ports_.size();
     control_values_.assign(count, 0.0f);
     published_ = std::make_unique<std::atomic<float>[]>(count);
@@ -89,7 +93,7 @@ Instance::Instance(World& world, const std::string& uri, double sample_rate,
             const std::uint32_t capacity = rounded_to_8(
                 std::max({port.minimum_size, options_.atom_capacity, std::uint32_t{64}}));
             atom_capacity_[port.index] = capacity;
-            atom_buffers_[port.index] = std::make_unique<std::uint64_t[]>(capacity / 8);
+            atom_buffers_[port.index] = std::make_unique<std::uint64_t[]>(capacity / 8 + 1);
             sequence_size = std::max(sequence_size, capacity);
         }
     }
@@ -167,7 +171,7 @@ void Instance::connect_buffers() {
         if (port.kind == PortKind::control)
             buffer = &control_values_[port.index];
         else if (port.kind == PortKind::atom) {
-            buffer = atom_buffers_[port.index].get();
+            buffer = sequence(port.index);
             if (port.is_input())
                 clear_input_sequence(sequence(port.index), atom_urids_);
             else
@@ -243,10 +247,14 @@ void Instance::process(std::uint32_t frames, std::int64_t clock, PortIo& io) noe
             lilv_instance_connect_port(instance, port.index, io.audio(port.index, frames));
             break;
         case PortKind::atom:
-            if (port.is_output())
-                prepare_output_sequence(sequence(port.index), atom_capacity_[port.index],
-                                        atom_urids_);
-            else {
+            if (port.is_output()) {
+                const std::uint32_t capacity = atom_capacity_[port.index];
+                prepare_output_sequence(
+                    sequence(port.index),
+                    std::clamp<std::uint32_t>(io.atom_out_capacity(port.index, capacity),
+                                              sizeof(LV2_Atom), capacity),
+                    atom_urids_);
+            } else {
                 clear_input_sequence(sequence(port.index), atom_urids_);
                 if (clock_moved && port.time_position)
                     append_position(sequence(port.index), atom_capacity_[port.index], clock,

@@ -44,6 +44,14 @@ struct InstanceOptions {
     std::uint32_t atom_capacity = 8192;
     std::size_t control_queue = 1024; ///< control changes in flight to the audio thread
     LogSink log_sink;                 ///< empty: lines on stderr
+    /// Bytes of each of the worker's rings (requests, responses; at least 8): a request or
+    /// response that does not fit is refused (work_refused()), as in a host whose queue is full.
+    std::size_t worker_queue = 65536;
+    /// Bytes into their 8-byte aligned buffers at which atom inputs begin: 0, or 4 to hand the
+    /// plugin sequences only 4-byte aligned, as jalv 1.6.6 does, so that a plugin can be tested
+    /// against such hosts. A backend's midi_in must then write without assuming 8-byte alignment
+    /// (append_midi assumes it). Throws HostError for other values.
+    std::uint32_t atom_input_offset = 0;
 };
 
 /// What a backend gives an Instance each period: the buffers behind its ports. Called from the
@@ -58,6 +66,13 @@ public:
     /// Appends to input `sequence` the MIDI that reached atom input `index` this period.
     virtual void midi_in(std::uint32_t index, LV2_Atom_Sequence* sequence, std::uint32_t capacity,
                          MidiCounts& counts) noexcept = 0;
+    /// The bytes atom output `index` may fill this period, its atom header included: at most
+    /// `capacity`, its buffer's size (the plugin is handed a chunk that large). A backend whose
+    /// destination holds less may say so; by default, the whole buffer.
+    virtual std::uint32_t atom_out_capacity(std::uint32_t /*index*/,
+                                            std::uint32_t capacity) noexcept {
+        return capacity;
+    }
     /// Takes what atom output `index` holds once the period is over: what the plugin wrote, or,
     /// in a period it was not run, nothing (or All Notes Off, the first period it is bypassed).
     virtual void atom_out(std::uint32_t index, const LV2_Atom_Sequence* sequence,
@@ -146,6 +161,10 @@ public:
     /// worker's work() is held off). Throws StateError when the text does not parse or is the
     /// state of another plugin.
     void restore_state(const std::string& turtle);
+    /// Restores only the plugin's properties of such a state, not its control values (the
+    /// controls keep theirs), as a host that keeps the controls itself does; pauses and throws as
+    /// restore_state() does.
+    void restore_properties(const std::string& turtle);
     /// One string property (atom:String) of the plugin's state: what its state:interface save()
     /// stores now under `property_uri`; nullopt when the plugin has no state interface or does
     /// not store that property as a string. Safe while running, as save_state() is.
@@ -242,10 +261,13 @@ private:
     void connect_buffers();
     /// Process thread: appends the patch messages waiting on the ring to `sequence`, at frame 0.
     void append_patch_messages(LV2_Atom_Sequence* sequence, std::uint32_t capacity) noexcept;
-    void restore(const LilvState* state);
+    /// Restores `state`: the plugin's properties, and with `port_values` its control values.
+    void restore(const LilvState* state, bool port_values = true);
     std::uint32_t index_of(const std::string& symbol) const;
     LV2_Atom_Sequence* sequence(std::uint32_t index) noexcept {
-        return reinterpret_cast<LV2_Atom_Sequence*>(atom_buffers_[index].get());
+        auto* bytes = reinterpret_cast<std::uint8_t*>(atom_buffers_[index].get());
+        return reinterpret_cast<LV2_Atom_Sequence*>(
+            ports_[index].is_input() ? bytes + options_.atom_input_offset : bytes);
     }
     static const void* get_port_value(const char* symbol, void* self, std::uint32_t* size,
                                       std::uint32_t* type);
@@ -269,7 +291,8 @@ private:
     std::unique_ptr<HostFeatures> features_;
 
     // Port storage, by port index: control values (the plugin's buffers), their published copies,
-    // atom buffers (8-byte aligned) and their capacities.
+    // atom buffers (8-byte aligned, one word more than their capacities, for
+    // InstanceOptions::atom_input_offset) and their capacities.
     std::vector<float> control_values_;
     std::unique_ptr<std::atomic<float>[]> published_;
     std::vector<std::unique_ptr<std::uint64_t[]>> atom_buffers_;

@@ -95,16 +95,28 @@ std::string Instance::save_state(const std::string& uri) const {
     return turtle;
 }
 
-void Instance::restore_state(const std::string& turtle) {
-    const StatePtr state(
-        lilv_state_new_from_string(world_.lilv(), world_.urids().map_feature(), turtle.c_str()));
+namespace {
+
+StatePtr parsed_state(World& world, const std::string& plugin_name, const std::string& turtle) {
+    StatePtr state(
+        lilv_state_new_from_string(world.lilv(), world.urids().map_feature(), turtle.c_str()));
     if (!state)
-        throw StateError("cannot read a state for LV2 plugin '" + name_ +
+        throw StateError("cannot read a state for LV2 plugin '" + plugin_name +
                          "': the text is not a plugin state in Turtle");
-    restore(state.get());
+    return state;
 }
 
-void Instance::restore(const LilvState* state) {
+} // namespace
+
+void Instance::restore_state(const std::string& turtle) {
+    restore(parsed_state(world_, name_, turtle).get());
+}
+
+void Instance::restore_properties(const std::string& turtle) {
+    restore(parsed_state(world_, name_, turtle).get(), false);
+}
+
+void Instance::restore(const LilvState* state, bool port_values) {
     const std::string for_plugin = node_text(lilv_state_get_plugin_uri(state));
     if (for_plugin != uri_)
         throw StateError("cannot restore a state of <" + for_plugin + "> onto LV2 plugin '" +
@@ -118,7 +130,8 @@ void Instance::restore(const LilvState* state) {
         if (!thread_safe_restore_)
             pause.emplace(*this);
         const std::lock_guard work_lock(worker_.work_mutex());
-        lilv_state_restore(state, instance_.get(), &Instance::set_port_value, this, 0,
+        lilv_state_restore(state, instance_.get(),
+                           port_values ? &Instance::set_port_value : nullptr, this, 0,
                            features_->for_state());
     }
     if (!restore_problem_.empty())

@@ -1,5 +1,6 @@
 # Tests of the LV2 plugins: their bundles under lv2_validate, the binaries' exported symbols, the
-# meter and the accompanist in a lilv host, and both under jalv against a private jackd.
+# meter, the accompanist and the robot in the product's host (host::Instance), and under jalv
+# against a private jackd.
 pkg_check_modules(LILV REQUIRED IMPORTED_TARGET lilv-0)
 pkg_check_modules(LV2 REQUIRED IMPORTED_TARGET lv2)
 find_program(LV2_VALIDATE lv2_validate REQUIRED)
@@ -31,12 +32,14 @@ add_test(NAME lv2_validate_reports_a_broken_bundle
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/validate_bundle.cmake)
 set_tests_properties(lv2_validate_reports_a_broken_bundle PROPERTIES LABELS "plugins")
 
-# Shared by the host tests: the lilv test host, the meter's notify decoder, the allocation counter.
-add_library(duet_test_lv2_host STATIC lv2_test_host.cpp meter_messages.cpp)
+# Shared by the host tests: the test host (a backend of the product's host::Instance), plain lilv
+# instances for feature checks, the meter's notify decoder.
+add_library(duet_test_lv2_host STATIC lv2_test_host.cpp queued_port_io.cpp plain_instance.cpp
+            meter_messages.cpp)
 target_include_directories(duet_test_lv2_host PUBLIC
     "${CMAKE_CURRENT_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}/plugins/meter.lv2")
-target_link_libraries(duet_test_lv2_host PUBLIC duet_test_support PkgConfig::LILV PkgConfig::LV2
-                      PRIVATE duet_warnings)
+target_link_libraries(duet_test_lv2_host PUBLIC duet_host duet_test_support PkgConfig::LILV
+                      PkgConfig::LV2 PRIVATE duet_warnings)
 
 # The meter in a lilv host, counting the plugin's allocations.
 add_executable(duet_test_plugins_meter meter_lilv_test.cpp)

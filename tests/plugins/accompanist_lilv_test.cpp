@@ -1,8 +1,9 @@
-// The Duet Accompanist in a real LV2 host: lilv loads the bundle from the build tree's lv2/
-// folder (LV2_PATH), and the tests feed the melody of accompanist_take.hpp as atom-sequence MIDI
-// in fixed periods, and check the chord and cue events the plugin writes (count, keys, frames),
-// its output controls, that run() never allocates, its behaviour without its model file, on
-// deactivation and with small output buffers, and its state through lilv's save and restore.
+// The Duet Accompanist in the product's LV2 host (host::Instance, through Lv2TestHost): lilv
+// loads the bundle from the build tree's lv2/ folder (LV2_PATH), and the tests feed the melody of
+// accompanist_take.hpp as atom-sequence MIDI in fixed periods, and check the chord and cue events
+// the plugin writes (count, keys, frames), its output controls, that run() never allocates, its
+// behaviour without its model file, on deactivation and with small output buffers, and its state
+// through the host's save and restore (lilv's).
 #include "accompanist_take.hpp"
 #include "accompanist_uris.hpp"
 #include "accompany/engine.hpp"
@@ -12,6 +13,7 @@
 #include "model/lstm_chord_model.hpp"
 #include "music/chord.hpp"
 #include "music/key.hpp"
+#include "plain_instance.hpp"
 #include "support/paths.hpp"
 
 #include <algorithm>
@@ -50,11 +52,10 @@ constexpr std::uint64_t take_length = first + 12 * 48000;
 using Node = std::unique_ptr<LilvNode, decltype(&lilv_node_free)>;
 using Nodes = std::unique_ptr<LilvNodes, decltype(&lilv_nodes_free)>;
 
-Lv2TestHost::Options host_options(std::uint32_t input_offset = 0) {
+Lv2TestHost::Options host_options(std::uint32_t period = 256, std::uint32_t input_offset = 0) {
     Lv2TestHost::Options options;
     options.sample_rate = take::sample_rate;
-    options.worker = false;
-    options.log = true;
+    options.block_length = period;
     options.input_offset = input_offset;
     return options;
 }
@@ -276,26 +277,29 @@ TEST(AccompanistBundle, EnumerationLabelsNameTheKeysAndChords) {
               (std::map<int, std::string>{{0, "LSTM"}, {1, "Template baseline"}}));
 }
 
+// The product's host offers every feature it has: plain lilv shows the plugin refuse without
+// urid:map.
 TEST(AccompanistBundle, DoesNotInstantiateWithoutUridMap) {
-    Lv2TestHost::Options options = host_options();
-    options.urid_map = false;
-    EXPECT_FALSE(Lv2TestHost::instantiates(accompanist::uris::plugin, options));
-    EXPECT_TRUE(Lv2TestHost::instantiates(accompanist::uris::plugin, host_options()));
+    EXPECT_TRUE(
+        PlainInstance(accompanist::uris::plugin, take::sample_rate, {.urid_map = false}).refused());
+    EXPECT_FALSE(
+        PlainInstance(accompanist::uris::plugin, take::sample_rate, {.urid_map = true}).refused());
 }
 
 TEST(AccompanistBundle, TheAllocationCounterSeesThePluginAllocate) {
     // The zero counts below mean something only if allocations inside the plugin's module reach
     // the counting operator new: instantiating it (the engine, the model) allocates, and here
     // nothing but the plugin runs inside the window.
-    Lv2TestHost host(accompanist::uris::plugin, host_options());
-    const LV2_Descriptor* descriptor = lilv_instance_get_descriptor(host.instance());
-    const std::string bundle = bundle_path(host) + "/";
+    const PlainInstance plain(accompanist::uris::plugin, take::sample_rate, {});
+    ASSERT_FALSE(plain.refused());
+    const LV2_Descriptor* descriptor = lilv_instance_get_descriptor(plain.instance());
+    const std::string bundle = plain.bundle_path() + "/";
     LV2_Handle instance = nullptr;
     std::size_t allocations = 0;
     {
         CountAllocations window;
-        instance =
-            descriptor->instantiate(descriptor, take::sample_rate, bundle.c_str(), host.features());
+        instance = descriptor->instantiate(descriptor, take::sample_rate, bundle.c_str(),
+                                           plain.features());
         allocations = window.count();
     }
     ASSERT_NE(instance, nullptr);
@@ -328,9 +332,8 @@ TEST(AccompanistBundle, WithoutAUsableModelItLogsWhyAndPlaysTheTemplate) {
     host.control(symbols::tempo) = take::tempo_bpm;
     paper_rule(host);
     ASSERT_EQ(host.control(symbols::model), accompanist::models::lstm);
-    host.activate();
     queue(host, take::melody(first));
-    host.run(take_length, 256);
+    host.run(take_length);
     EXPECT_EQ(host.control(symbols::lstm_loaded), 0.0f);
     EXPECT_EQ(take_midi(host, symbols::chords_out), take::chords(first));
     EXPECT_EQ(host.allocations(), 0u);
@@ -370,13 +373,17 @@ std::vector<Event> engine_chords(accompany::Engine& engine, std::uint32_t period
 
 class AccompanistInLilv : public ::testing::TestWithParam<Periods> {
 protected:
-    Lv2TestHost host{accompanist::uris::plugin, host_options(GetParam().input_offset)};
+    Lv2TestHost host{accompanist::uris::plugin,
+                     host_options(GetParam().period, GetParam().input_offset)};
 
     void SetUp() override {
         host.control(symbols::tempo) = take::tempo_bpm;
         paper_rule(host);
     }
-    void run_to(std::uint64_t frame) { host.run(frame - host.clock(), GetParam().period); }
+    void run_to(std::uint64_t frame) {
+        if (frame > host.clock())
+            host.run(frame - host.clock());
+    }
 };
 
 INSTANTIATE_TEST_SUITE_P(Periods, AccompanistInLilv,
@@ -386,7 +393,6 @@ INSTANTIATE_TEST_SUITE_P(Periods, AccompanistInLilv,
 // (lead 0: the cue is the chord), and the output controls along the way.
 TEST_P(AccompanistInLilv, TemplateChordsSoundOnTheBarLines) {
     use_template(host);
-    host.activate();
     queue(host, take::melody(first));
 
     run_to(first + take::bar + take::beat); // bar 2, after its stroke
@@ -446,7 +452,6 @@ TEST_P(AccompanistInLilv, AnticipatingSendsEachCueLeadBeforeItsChord) {
     use_template(host);
     host.control(symbols::lead) = 0.1f;
     host.control(symbols::anticipate) = 1.0f;
-    host.activate();
     queue(host, take::melody(first));
     run_to(take_length);
     const std::vector<Event> chords = take_midi(host, symbols::chords_out);
@@ -462,7 +467,6 @@ TEST_P(AccompanistInLilv, AnticipatingSendsEachCueLeadBeforeItsChord) {
 TEST_P(AccompanistInLilv, AtTheBarLineTheChordSoundsLeadAfterItsCue) {
     use_template(host);
     host.control(symbols::lead) = 0.1f;
-    host.activate();
     queue(host, take::melody(first));
     run_to(take_length);
     const std::vector<Event> chords = take_midi(host, symbols::chords_out);
@@ -476,7 +480,6 @@ TEST_P(AccompanistInLilv, AtTheBarLineTheChordSoundsLeadAfterItsCue) {
 // model), and every event equals what accompany::Engine, run directly with the same model file
 // and settings in the same periods, writes.
 TEST_P(AccompanistInLilv, LstmChordsAreTheEnginesChords) {
-    host.activate();
     queue(host, take::melody(first));
     run_to(take_length);
     EXPECT_EQ(host.control(symbols::lstm_loaded), 1.0f);
@@ -507,7 +510,6 @@ TEST_P(AccompanistInLilv, LstmChordsAreTheEnginesChords) {
 TEST_P(AccompanistInLilv, ListeningCorrectsAClashAsTheEngineDoes) {
     host.control(symbols::listen) = 1.0f;
     use_template(host);
-    host.activate();
     queue(host, take::melody(first));
     run_to(take_length);
     const std::vector<Event> chords = take_midi(host, symbols::chords_out);
@@ -531,7 +533,6 @@ TEST_P(AccompanistInLilv, ListeningCorrectsAClashAsTheEngineDoes) {
 // Every control moved while the take plays, some to absurd values: the settings reach the engine
 // through set_settings() in run(), which allocates nothing.
 TEST_P(AccompanistInLilv, MovingEveryControlWhilePlayingAllocatesNothing) {
-    host.activate();
     queue(host, take::melody(first));
     run_to(first + take::bar / 2);
     for (const char* symbol :
@@ -560,34 +561,37 @@ TEST_P(AccompanistInLilv, MovingEveryControlWhilePlayingAllocatesNothing) {
 
 // ---- deactivation, small buffers ------------------------------------------------------------
 
-// deactivate() ends the phrase: the first period after the next activate() releases the chord
-// that was sounding, at its first frame, on both outputs.
-/// Activates `host` with the template model and plays the take into bar 2, whose chord (three
-/// notes) then sounds; takes what both outputs wrote so far.
+/// Runs `host` (in periods of 64) with the template model and plays the take into bar 2, whose
+/// chord (three notes) then sounds; takes what both outputs wrote so far. Of the melody, only the
+/// notes until bar 2's first are queued: the host's clock runs on, and later notes would start a
+/// new phrase.
 std::vector<Event> sound_bar_two(Lv2TestHost& host) {
     host.control(symbols::tempo) = take::tempo_bpm;
     paper_rule(host);
     use_template(host);
-    host.activate();
-    queue(host, take::melody(first));
-    host.run(first + take::bar + 1000, 64);
+    std::vector<Event> melody = take::melody(first);
+    std::erase_if(melody, [](const Event& e) { return e.frame >= first + take::bar + take::beat; });
+    queue(host, melody);
+    host.run(first + take::bar + 1000);
     take_midi(host, symbols::cue_out);
     return take_midi(host, symbols::chords_out);
 }
 
+// Deactivation ends the phrase: the first period after the plugin is activated again releases
+// the chord that was sounding, at its first frame, on both outputs. The product's host
+// deactivates and activates a plugin when the block length changes (JACK's buffer size).
 TEST(AccompanistLifecycle, DeactivationReleasesTheSoundingChord) {
-    Lv2TestHost host(accompanist::uris::plugin, host_options());
+    Lv2TestHost host(accompanist::uris::plugin, host_options(64));
     ASSERT_EQ(sound_bar_two(host).size(), 3u);
-    host.deactivate();
-    host.activate(); // the host's clock restarts at 0
-
-    host.run(64, 64);
+    host.set_block_length(128); // deactivates, then activates
+    const auto at = static_cast<std::int64_t>(host.clock());
+    host.run(128);
     const std::vector<Event> released = {
-        {0, {0x80, 48, 0}}, {0, {0x80, 52, 0}}, {0, {0x80, 55, 0}}};
+        {at, {0x80, 48, 0}}, {at, {0x80, 52, 0}}, {at, {0x80, 55, 0}}};
     EXPECT_EQ(take_midi(host, symbols::chords_out), released);
     EXPECT_EQ(take_midi(host, symbols::cue_out), released);
     EXPECT_EQ(host.control(symbols::bar), 0.0f);
-    host.run(4 * 48000, 64);
+    host.run(4 * 48000);
     EXPECT_TRUE(take_midi(host, symbols::chords_out).empty());
     EXPECT_EQ(host.allocations(), 0u);
 }
@@ -596,12 +600,12 @@ TEST(AccompanistLifecycle, DeactivationReleasesTheSoundingChord) {
 // releases the sounding chord at its first frame and the bar output returns to 0; holding the
 // trigger high does nothing more, and the next note starts a phrase at bar 1 again.
 TEST(AccompanistLifecycle, ResetEndsThePhraseOnItsRise) {
-    Lv2TestHost host(accompanist::uris::plugin, host_options());
+    Lv2TestHost host(accompanist::uris::plugin, host_options(64));
     ASSERT_EQ(sound_bar_two(host).size(), 3u);
     ASSERT_EQ(host.control(symbols::bar), 2.0f);
 
     host.control(symbols::reset) = 1.0f;
-    host.run(64, 64);
+    host.run(64);
     const std::vector<Event> released = {
         {0, {0x80, 48, 0}}, {0, {0x80, 52, 0}}, {0, {0x80, 55, 0}}};
     const std::vector<Event> chords = take_midi(host, symbols::chords_out);
@@ -609,10 +613,10 @@ TEST(AccompanistLifecycle, ResetEndsThePhraseOnItsRise) {
     for (std::size_t i = 0; i < chords.size(); ++i)
         EXPECT_EQ(chords[i].bytes, released[i].bytes);
     EXPECT_EQ(host.control(symbols::bar), 0.0f);
-    host.run(64 * 10, 64); // still high: no second reset, nothing sounds
+    host.run(64 * 10); // still high: no second reset, nothing sounds
     EXPECT_TRUE(take_midi(host, symbols::chords_out).empty());
     host.control(symbols::reset) = 0.0f;
-    host.run(64, 64);
+    host.run(64);
     EXPECT_EQ(host.allocations(), 0u);
 }
 
@@ -626,12 +630,14 @@ TEST(AccompanistLifecycle, ASmallOutputBufferDelaysButLosesNothing) {
     host.control(symbols::tempo) = take::tempo_bpm;
     paper_rule(host);
     use_template(host);
-    host.set_output_capacity(symbols::chords_out, sizeof(LV2_Atom_Sequence) + 2 * event_size);
-    host.activate();
+    // The plugin takes the chunk's size for its room, which is the capacity less the chunk's
+    // header.
+    host.set_output_capacity(symbols::chords_out,
+                             sizeof(LV2_Atom) + sizeof(LV2_Atom_Sequence) + 2 * event_size);
     queue(host, take::melody(first));
     std::vector<Event> chords;
     while (host.clock() < take_length) {
-        host.run(period, period);
+        host.run(period);
         const std::vector<Event> written = take_midi(host, symbols::chords_out);
         EXPECT_LE(written.size(), 2u) << "in the period from " << host.clock() - period;
         chords.insert(chords.end(), written.begin(), written.end());
@@ -648,11 +654,10 @@ TEST(AccompanistLifecycle, ASmallOutputBufferDelaysButLosesNothing) {
 
 // A session in G major with the template: what jalv would save.
 std::string saved_session() {
-    Lv2TestHost host(accompanist::uris::plugin, host_options());
+    Lv2TestHost host(accompanist::uris::plugin, host_options(64));
     host.control(symbols::key) = 7.0f; // G
     use_template(host);
-    host.activate();
-    host.run(64, 64);
+    host.run(64);
     return host.save_state();
 }
 
@@ -686,9 +691,8 @@ TEST(AccompanistState, RestoredPropertiesApplyWhenTheHostKeepsNoPortValues) {
     EXPECT_NE(again.find("\"template\""), std::string::npos) << again;
     EXPECT_NE(again.find("\"G\""), std::string::npos) << again;
 
-    host.activate();
     queue(host, take::melody(first, 7));
-    host.run(take_length, 256);
+    host.run(take_length);
     EXPECT_EQ(take_midi(host, symbols::chords_out), take::chords(first, 0, -5));
     EXPECT_EQ(host.allocations(), 0u);
 }
@@ -702,9 +706,8 @@ TEST(AccompanistState, RestoringWithThePortsSetsTheControls) {
     EXPECT_EQ(host.control(symbols::model), accompanist::models::template_baseline);
     host.control(symbols::tempo) = take::tempo_bpm;
     paper_rule(host);
-    host.activate();
     queue(host, take::melody(first, 7));
-    host.run(take_length, 256);
+    host.run(take_length);
     EXPECT_EQ(take_midi(host, symbols::chords_out), take::chords(first, 0, -5));
 }
 
@@ -716,11 +719,10 @@ TEST(AccompanistState, MovingARestoredControlHandsItBackToThePort) {
     host.control(symbols::tempo) = take::tempo_bpm;
     paper_rule(host);
     host.restore_state(session, false);
-    host.activate();
-    host.run(64, 64);
+    host.run(256);
     host.control(symbols::key) = 5.0f; // F
     queue(host, take::melody(first, 5));
-    host.run(take_length - 64, 256);
+    host.run(take_length - host.clock());
     EXPECT_EQ(take_midi(host, symbols::chords_out), take::chords(first, 0, 5));
     const std::string saved = host.save_state();
     EXPECT_NE(saved.find("\"F\""), std::string::npos) << saved;

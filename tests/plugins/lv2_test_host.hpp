@@ -1,99 +1,100 @@
 #pragma once
 
-#include <array>
-#include <cstdarg>
+#include "host/instance.hpp"
+#include "host/world.hpp"
+#include "queued_port_io.hpp"
+
+#include <chrono>
 #include <cstddef>
 #include <cstdint>
-#include <map>
 #include <memory>
+#include <mutex>
+#include <ostream>
 #include <span>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include <lilv/lilv.h>
-#include <lv2/atom/atom.h>
-#include <lv2/log/log.h>
 #include <lv2/urid/urid.h>
-#include <lv2/worker/worker.h>
 
 namespace duet::test {
 
-/// A plain LV2 host for tests, over lilv: loads a plugin by URI from the bundles on
-/// $LV2_PATH (set to the build tree's lv2/ folder when empty), instantiates it, connects a buffer
-/// to every port and runs it in fixed periods, feeding queued MIDI to its atom inputs and
-/// collecting the atoms its atom outputs write.
+/// The plugin tests' host: the product's own (host::World, host::Instance), so that features,
+/// URID map, worker, log and state are the product's, run by a backend of the test's
+/// (QueuedPortIo) in fixed periods on a clock of the test's, which starts at frame 0. The plugin
+/// is instantiated and activated at construction, from the bundles on $LV2_PATH (set to the build
+/// tree's lv2/ folder when empty).
 ///
-/// Features offered: urid:map and urid:unmap, (optionally) work:schedule, whose requests are
-/// worked after each run and answered before the next, as a threaded host would, and
-/// (optionally) log:log, whose messages the host keeps. Every run() and work_response() call is
-/// made inside a CountAllocations window: allocations() says how many heap allocations the plugin
-/// made on its audio thread. State is saved and restored through lilv, as jalv does.
+/// It runs live (host::Pace::live): the worker works on its own thread, as in JACK, and every
+/// Instance::process call is made inside a CountAllocations window of the calling thread, so
+/// allocations() counts what the plugin allocates on its audio thread, not what its work()
+/// allocates on the worker's. A response reaches the plugin after the run of the first period
+/// that begins once it was worked (wait_for_work() waits for it to be).
 class Lv2TestHost {
 public:
+    using OutputAtom = test::OutputAtom;
+
     struct Options {
         double sample_rate = 48000.0;
-        bool urid_map = true;
-        bool worker = true;
+        /// Frames of every period: the plugin is told its block length, which is fixed
+        /// (bufsz:fixedBlockLength) until set_block_length().
+        std::uint32_t block_length = 256;
         std::uint32_t atom_capacity = 8192; ///< bytes per atom port buffer
         /// Atom inputs start this many bytes into their 8-byte aligned buffers. 4 is what jalv
-        /// 1.6.6 does (its sequences are only 4-byte aligned).
+        /// 1.6.6 does (its sequences are only 4-byte aligned): InstanceOptions::atom_input_offset.
         std::uint32_t input_offset = 0;
-        bool log = false; ///< offer log:log; its messages are kept in log_messages()
+        /// Bytes of the worker's rings: InstanceOptions::worker_queue (8 refuses every request).
+        std::size_t worker_queue = 65536;
         /// Where lilv looks for bundles; empty: $LV2_PATH (the build tree's lv2/ when unset).
         std::string lv2_path;
     };
 
-    /// One atom an output port wrote: its frame on the host's clock and the atom, header first.
-    struct OutputAtom {
-        std::uint64_t frame = 0;
-        std::vector<std::uint8_t> bytes;
-        const LV2_Atom& atom() const { return *reinterpret_cast<const LV2_Atom*>(bytes.data()); }
-    };
-
-    /// lilv_plugin_instantiate returned null.
-    class InstantiationError : public std::runtime_error {
+    /// A control port: assigning queues the value (Instance::set_control), which the plugin
+    /// gets at the start of the next period; reading gives Instance::control() (for an output,
+    /// what the plugin wrote in the latest period).
+    class Control {
     public:
-        using std::runtime_error::runtime_error;
+        Control(host::Instance& instance, std::uint32_t index)
+            : instance_(instance), index_(index) {}
+        Control& operator=(float value) {
+            instance_.set_control(index_, value);
+            return *this;
+        }
+        operator float() const { return instance_.control(index_); }
+        friend std::ostream& operator<<(std::ostream& out, const Control& control) {
+            return out << static_cast<float>(control);
+        }
+
+    private:
+        host::Instance& instance_;
+        std::uint32_t index_;
     };
 
-    /// Throws std::runtime_error naming the URI and LV2_PATH when the plugin is not found, and
-    /// InstantiationError when it does not instantiate.
-    Lv2TestHost(const std::string& plugin_uri, Options options);
+    /// Throws as host::Instance does (PluginNotFound, MissingFeature, InstantiationError).
+    Lv2TestHost(const std::string& plugin_uri, const Options& options);
     ~Lv2TestHost();
     Lv2TestHost(const Lv2TestHost&) = delete;
     Lv2TestHost& operator=(const Lv2TestHost&) = delete;
 
-    /// Whether lilv_plugin_instantiate succeeds with these options (the instance is discarded).
-    static bool instantiates(const std::string& plugin_uri, Options options);
+    const LilvPlugin* plugin() const { return world_.plugin(uri_); }
+    LilvWorld* world() const { return world_.lilv(); }
+    LV2_URID map(const char* uri) { return world_.urids().map(uri); }
+    LV2_URID_Map* map_feature() { return world_.urids().map_feature(); }
+    /// What the plugin logged through log:log so far, one entry per message (those logged in
+    /// run() once the worker's thread has passed them on, within 20 ms).
+    std::vector<std::string> log_messages() const;
 
-    const LilvPlugin* plugin() const { return plugin_; }
-    LilvWorld* world() const { return world_; }
-    LilvInstance* instance() const { return instance_; }
-    /// The features the plugin was instantiated with (null-terminated).
-    const LV2_Feature* const* features() const { return feature_pointers_.data(); }
-    LV2_URID map(const char* uri);
-    /// What the plugin logged through log:log, one entry per message.
-    const std::vector<std::string>& log_messages() const { return log_messages_; }
-
-    /// The plugin's state as lilv saves it for jalv (the input control ports' values and the
-    /// properties the plugin stores through state:interface, flagged POD and portable), in
-    /// Turtle, with `uri` as its subject.
-    std::string save_state(const std::string& uri = "urn:duet:test:state");
+    /// The plugin's state (Instance::save_state), in Turtle, with `uri` as its subject.
+    std::string save_state(const std::string& uri = "urn:duet:test:state") const;
     /// Restores a state from save_state()'s Turtle: the plugin's properties, and the input
-    /// control ports' values as well when `ports` (a host that keeps only the plugin's
-    /// properties passes false).
+    /// control ports' values as well when `ports` (Instance::restore_state; without,
+    /// Instance::restore_properties, as a host that keeps only the plugin's properties).
     void restore_state(const std::string& turtle, bool ports);
 
-    /// The value buffer of control port `symbol` (initially the port's default).
-    float& control(const std::string& symbol);
-    /// Capacity the host gives output port `symbol` from the next run on (up to
-    /// Options::atom_capacity).
+    Control control(const std::string& symbol);
+    /// Capacity the host gives output port `symbol` from the next period on (up to
+    /// Options::atom_capacity): PortIo::atom_out_capacity.
     void set_output_capacity(const std::string& symbol, std::uint32_t bytes);
-
-    /// Activates the instance and restarts the host's clock at frame 0.
-    void activate();
-    void deactivate();
 
     /// A MIDI message for atom input `symbol` at `frame` on the host's clock (not yet run).
     void queue_midi(const std::string& symbol, std::uint64_t frame,
@@ -102,102 +103,53 @@ public:
     /// LV2_Atom_Object_Body and properties).
     void queue_atom(const std::string& symbol, std::uint64_t frame, LV2_URID type,
                     std::span<const std::uint8_t> body);
-    /// A time:Position for atom input `symbol` at `frame`, saying the host's clock is at `frame`
-    /// (time:frame) and runs (time:speed 1), as a host writes one after its clock jumped.
+    /// A time:Position for atom input `symbol` at `frame`, written with LV2's forge as jalv
+    /// writes one: the host's clock is at `frame` (time:frame) and runs (time:speed 1).
     void queue_position(const std::string& symbol, std::uint64_t frame);
-    /// Runs `frames` frames in periods of `period` frames.
-    void run(std::uint64_t frames, std::uint32_t period = 256);
+
+    /// Runs periods of the block length until the clock has gone `frames` on (rounded up to a
+    /// period, as JACK and host::OfflineGraph run whole periods).
+    void run(std::uint64_t frames);
+    /// Changes the block length (Instance::set_block_length): the plugin is deactivated and
+    /// activated again, as when JACK's buffer size changes.
+    void set_block_length(std::uint32_t frames) { instance_->set_block_length(frames); }
     /// The host's clock moves on by `frames` without running the plugin (cycles an audio driver
-    /// skipped). Atoms queued in them come at the first frame of the next period, late, as JACK
-    /// delivers a skipped cycle's MIDI.
+    /// skipped). The Instance sees its clock jump, and tells the plugin (time:Position) where
+    /// it supports it. Atoms queued in them come at the first frame of the next period, late, as
+    /// JACK delivers a skipped cycle's MIDI.
     void skip(std::uint64_t frames) { clock_ += frames; }
+    /// As skip(), but the clock the Instance is given runs on as if these cycles had been run: it
+    /// cannot tell the plugin, as a host that sends no time:Position.
+    void skip_unannounced(std::uint64_t frames) {
+        clock_ += frames;
+        unannounced_ += frames;
+    }
     std::uint64_t clock() const { return clock_; }
 
     /// The atoms output port `symbol` has written since the last call.
     std::vector<OutputAtom> take_output(const std::string& symbol);
-    /// Allocations counted in run() and work_response() calls so far.
+    /// Allocations counted on the thread that called Instance::process, in all its calls.
     std::size_t allocations() const { return allocations_; }
-    /// Worker requests worked so far.
-    std::size_t work_done() const { return work_done_; }
+    /// Worker requests worked so far, and requests refused.
+    std::size_t work_done() const { return instance_->work_done(); }
+    std::size_t work_refused() const { return instance_->work_refused(); }
+    /// Waits until the worker has worked `count` requests in all, for `timeout` at most; whether
+    /// it has.
+    bool wait_for_work(std::size_t count,
+                       std::chrono::milliseconds timeout = std::chrono::seconds(10)) const;
 
 private:
-    struct Port {
-        std::uint32_t index = 0;
-        bool input = false;
-        bool atom = false;
-        float control = 0.0f;
-        std::vector<std::uint64_t> atom_buffer; ///< 8-byte aligned
-        std::uint32_t output_capacity = 0;
-        std::vector<OutputAtom> collected;
-        std::uint32_t offset = 0; ///< bytes from the buffer's start to the sequence
-        LV2_Atom_Sequence* sequence() {
-            return reinterpret_cast<LV2_Atom_Sequence*>(
-                reinterpret_cast<std::uint8_t*>(atom_buffer.data()) + offset);
-        }
-    };
-    struct QueuedAtom {
-        std::uint64_t frame;
-        std::string symbol;
-        LV2_URID type;
-        std::vector<std::uint8_t> body;
-    };
-    /// Messages between run() and the worker, kept in preallocated storage so that schedule_work
-    /// and respond do not allocate on the audio thread.
-    class MessageQueue {
-    public:
-        bool push(std::uint32_t size, const void* data) noexcept;
-        template <class Visit>
-        void drain(Visit visit);
+    std::uint32_t index(const std::string& symbol) const { return instance_->port(symbol).index; }
 
-    private:
-        std::array<std::uint8_t, 4096> bytes_{};
-        std::array<std::uint32_t, 64> sizes_{};
-        std::size_t count_ = 0;
-        std::size_t used_ = 0;
-    };
-
-    Port& port(const std::string& symbol);
-    void prepare_buffers(std::uint32_t frames);
-    void collect_outputs();
-    void do_work();
-    static LV2_URID map_uri(LV2_URID_Map_Handle handle, const char* uri);
-    static const char* unmap_uri(LV2_URID_Unmap_Handle handle, LV2_URID urid);
-    static LV2_Worker_Status schedule_work(LV2_Worker_Schedule_Handle handle, std::uint32_t size,
-                                           const void* data);
-    static LV2_Worker_Status respond(LV2_Worker_Respond_Handle handle, std::uint32_t size,
-                                     const void* data);
-    static int log_printf(LV2_Log_Handle handle, LV2_URID type, const char* format, ...);
-    static int log_vprintf(LV2_Log_Handle handle, LV2_URID type, const char* format, va_list args);
-    static const void* port_value(const char* symbol, void* user_data, std::uint32_t* size,
-                                  std::uint32_t* type);
-    static void set_port_value(const char* symbol, void* user_data, const void* value,
-                               std::uint32_t size, std::uint32_t type);
-
-    Options options_;
-    LilvWorld* world_ = nullptr;
-    const LilvPlugin* plugin_ = nullptr;
-    LilvInstance* instance_ = nullptr;
-    const LV2_Worker_Interface* worker_ = nullptr;
-    bool active_ = false;
-
-    std::map<std::string, LV2_URID> urids_;
-    std::vector<std::string> uris_; ///< uris_[urid − 1]
-    LV2_URID_Map map_{this, map_uri};
-    LV2_URID_Unmap unmap_{this, unmap_uri};
-    LV2_Worker_Schedule schedule_{this, schedule_work};
-    LV2_Log_Log log_{this, log_printf, log_vprintf};
+    std::string uri_;
+    host::World world_;
+    mutable std::mutex log_mutex_;
     std::vector<std::string> log_messages_;
-    std::string restore_problem_;
-    std::vector<LV2_Feature> features_;
-    std::vector<const LV2_Feature*> feature_pointers_;
-
-    std::map<std::string, Port> ports_;
-    std::vector<QueuedAtom> queued_;
-    MessageQueue requests_;
-    MessageQueue responses_;
+    std::unique_ptr<host::Instance> instance_;
+    std::unique_ptr<QueuedPortIo> io_;
     std::uint64_t clock_ = 0;
+    std::uint64_t unannounced_ = 0; ///< frames skip_unannounced() kept from the Instance's clock
     std::size_t allocations_ = 0;
-    std::size_t work_done_ = 0;
 };
 
 } // namespace duet::test

@@ -1,11 +1,12 @@
-// The Duet Meter in a real LV2 host: lilv loads the bundle from the build tree's lv2/ folder
-// (LV2_PATH), and the test feeds atom-sequence MIDI with known onset frames, runs the plugin in
-// 256-frame periods, and checks its control outputs, its notify objects, and that run() never
-// allocates.
+// The Duet Meter in the product's LV2 host (host::Instance, through Lv2TestHost): lilv loads the
+// bundle from the build tree's lv2/ folder (LV2_PATH), and the test feeds atom-sequence MIDI with
+// known onset frames, runs the plugin in 256-frame periods, and checks its control outputs, its
+// notify objects, and that run() never allocates.
 #include "allocation/allocation_counter.hpp"
 #include "lv2_test_host.hpp"
 #include "meter_messages.hpp"
 #include "meter_uris.hpp"
+#include "plain_instance.hpp"
 
 #include <array>
 #include <cstdint>
@@ -72,10 +73,9 @@ void play_chords(Lv2TestHost& host, const std::string& port, std::uint64_t from,
     }
 }
 
-Lv2TestHost::Options with_worker(bool worker) {
+Lv2TestHost::Options meter_options() {
     Lv2TestHost::Options options;
     options.sample_rate = rate;
-    options.worker = worker;
     return options;
 }
 
@@ -91,7 +91,7 @@ std::vector<MeterMessage> bars_only(const std::vector<MeterMessage>& messages) {
 using Node = std::unique_ptr<LilvNode, decltype(&lilv_node_free)>;
 
 TEST(MeterBundle, LoadsFromLv2PathAsDuetMeterWithItsPorts) {
-    Lv2TestHost host(meter::uris::plugin, with_worker(true));
+    Lv2TestHost host(meter::uris::plugin, meter_options());
     const LilvPlugin* plugin = host.plugin();
     LilvWorld* world = host.world();
     const Node name(lilv_plugin_get_name(plugin), lilv_node_free);
@@ -128,22 +128,27 @@ TEST(MeterBundle, LoadsFromLv2PathAsDuetMeterWithItsPorts) {
         LV2_URID__map);
 }
 
+// The product's host offers every feature it has: plain lilv shows what the meter does without
+// them. It needs urid:map; work:schedule is optional.
 TEST(MeterBundle, DoesNotInstantiateWithoutUridMap) {
-    Lv2TestHost::Options options = with_worker(true);
-    options.urid_map = false;
-    EXPECT_FALSE(Lv2TestHost::instantiates(meter::uris::plugin, options));
-    EXPECT_TRUE(Lv2TestHost::instantiates(meter::uris::plugin, with_worker(true)));
+    EXPECT_TRUE(PlainInstance(meter::uris::plugin, rate, {.urid_map = false}).refused());
+    EXPECT_FALSE(PlainInstance(meter::uris::plugin, rate, {.urid_map = true}).refused());
 }
 
 TEST(MeterBundle, TheAllocationCounterSeesThePluginAllocate) {
     // The zero counts below mean something only if allocations inside the plugin's module reach
-    // the counting operator new: a new tempo makes activate() build a new Analyzer.
-    Lv2TestHost host(meter::uris::plugin, with_worker(false));
-    host.activate();
-    host.control(symbols::tempo) = 120.0f;
-    host.deactivate();
+    // the counting operator new: a new tempo makes activate() build a new Analyzer (plain lilv:
+    // the product's host sets a control only in a period it runs, where the worker would build
+    // the Analyzer instead).
+    PlainInstance meter(meter::uris::plugin, rate, {});
+    ASSERT_FALSE(meter.refused());
+    float tempo = 90.0f;
+    meter.connect(symbols::tempo, &tempo);
+    meter.activate();
+    tempo = 120.0f;
+    meter.deactivate();
     CountAllocations window;
-    host.activate();
+    meter.activate();
     EXPECT_GT(window.count(), 0u);
 }
 
@@ -161,8 +166,7 @@ TEST(MeterBundle, TheAllocationCounterSeesThePluginAllocate) {
 //   2π(b − 2 + (8/3 − 0.02)/(8/3)) and φH − φR = 2π·0.02/(8/3) = 0.015π rad. Bar 1 has none (no
 //   partner beat before the human's first), and no phase samples when it closes.
 TEST(MeterInLilv, TwoInputsPartnerTwentyMillisecondsLate) {
-    Lv2TestHost host(meter::uris::plugin, with_worker(true));
-    host.activate();
+    Lv2TestHost host(meter::uris::plugin, meter_options());
     play_melody(host, symbols::human_in, first, beat, 4 * bars);
     play_chords(host, symbols::partner_in, first + 960, bar, bars);
     host.run(take_length);
@@ -212,27 +216,35 @@ TEST(MeterInLilv, TwoInputsPartnerTwentyMillisecondsLate) {
 
 // The host's clock jumps 0.3 s in bar 4 (the audio driver skipped cycles: a stalled machine),
 // between the melody's second and third beats; the notes stay on the host's clock. A host that
-// says so with a time:Position (after one at the start) keeps the meter on that clock: every bar is measured, TG −0.020 s
-// as before. Without it the meter's time lags 0.3 s from then on, more than the 0.25 s window:
-// bars 5 to 8 lose both players' downbeats.
-void play_with_a_skip(Lv2TestHost& host, bool tell) {
-    host.activate();
-    if (tell)
+// says so with a time:Position (after one at the start) keeps the meter on that clock: every bar
+// is measured, TG −0.020 s as before. Without it the meter's time lags 0.3 s from then on, more
+// than the 0.25 s window: bars 5 to 8 lose both players' downbeats.
+enum class Telling {
+    instance, ///< the product's host: the Instance sees its clock jump and writes the position
+    queued,   ///< positions written with LV2's forge, as jalv writes them (the Instance's clock
+              ///< runs on unbroken, so that only they tell)
+    nothing,  ///< no position after the one the Instance writes at the start (at frame 0, where
+              ///< the meter starts counting anyway)
+};
+
+void play_with_a_skip(Lv2TestHost& host, Telling telling) {
+    if (telling == Telling::queued)
         host.queue_position(symbols::human_in, 0); // where the clock is at the start, as hosts do
     play_melody(host, symbols::human_in, first, beat, 4 * bars);
     play_chords(host, symbols::partner_in, first + 960, bar, bars);
     const std::uint64_t skip_at = first + 3 * bar + 3 * beat / 2;
     const std::uint64_t skip = 14400;
     host.run(skip_at);
-    host.skip(skip);
-    if (tell)
+    if (telling == Telling::instance)
+        host.skip(skip);
+    else
+        host.skip_unannounced(skip);
+    if (telling == Telling::queued)
         host.queue_position(symbols::human_in, host.clock());
     host.run(take_length - host.clock());
 }
 
-TEST(MeterInLilv, FollowsTheHostsClockAcrossSkippedCycles) {
-    Lv2TestHost host(meter::uris::plugin, with_worker(true));
-    play_with_a_skip(host, true);
+void expect_every_bar_on_the_hosts_clock(Lv2TestHost& host) {
     EXPECT_EQ(host.control(symbols::bars_measured), 8.0f);
     EXPECT_NEAR(host.control(symbols::mean_abs_tg), 0.020, float_tolerance);
     const std::vector<MeterMessage> messages = bars_only(take_meter_messages(host));
@@ -246,9 +258,21 @@ TEST(MeterInLilv, FollowsTheHostsClockAcrossSkippedCycles) {
     EXPECT_EQ(host.allocations(), 0u);
 }
 
+TEST(MeterInLilv, FollowsTheHostsClockAcrossSkippedCycles) {
+    Lv2TestHost host(meter::uris::plugin, meter_options());
+    play_with_a_skip(host, Telling::queued);
+    expect_every_bar_on_the_hosts_clock(host);
+}
+
+TEST(MeterInLilv, FollowsTheProductHostsClockAcrossSkippedCycles) {
+    Lv2TestHost host(meter::uris::plugin, meter_options());
+    play_with_a_skip(host, Telling::instance);
+    expect_every_bar_on_the_hosts_clock(host);
+}
+
 TEST(MeterInLilv, WithoutTheHostsPositionASkipLosesTheBarsAfterIt) {
-    Lv2TestHost host(meter::uris::plugin, with_worker(true));
-    play_with_a_skip(host, false);
+    Lv2TestHost host(meter::uris::plugin, meter_options());
+    play_with_a_skip(host, Telling::nothing);
     EXPECT_EQ(host.control(symbols::bars_measured), 4.0f);
 }
 
@@ -263,10 +287,9 @@ TEST(MeterInLilv, WithoutTheHostsPositionASkipLosesTheBarsAfterIt) {
 //   after bar b's window closed: bar b is sent when it closes without it, and again with it,
 //   for b = 1..7. Bar 8 has no partner beat 9: it is sent once.
 TEST(MeterInLilv, SplitKeyboardPartnerFifteenMillisecondsEarly) {
-    Lv2TestHost host(meter::uris::plugin, with_worker(true));
+    Lv2TestHost host(meter::uris::plugin, meter_options());
     host.control(symbols::mode) = meter::modes::split;
     host.control(symbols::split_key) = 60.0f;
-    host.activate();
     play_melody(host, symbols::piano_in, first, beat, 4 * bars);
     play_chords(host, symbols::piano_in, first - 720, bar, bars);
     // Anything on the two-input ports is ignored in split mode.
@@ -309,10 +332,9 @@ TEST(MeterInLilv, SplitKeyboardPartnerFifteenMillisecondsEarly) {
 // jalv 1.6.6 passes atom sequences that are only 4-byte aligned. The meter reads them byte-wise
 // (UBSan, in the test build, rejects any misaligned member access) and measures as above.
 TEST(MeterInLilv, ReadsSequencesThatAreOnlyFourByteAligned) {
-    Lv2TestHost::Options options = with_worker(true);
+    Lv2TestHost::Options options = meter_options();
     options.input_offset = 4;
     Lv2TestHost host(meter::uris::plugin, options);
-    host.activate();
     play_melody(host, symbols::human_in, first, beat, 4 * bars);
     play_chords(host, symbols::partner_in, first + 960, bar, bars);
     host.run(take_length);
@@ -326,8 +348,7 @@ TEST(MeterInLilv, ReadsSequencesThatAreOnlyFourByteAligned) {
 // outputs drop to 0 with no valid bits, notify says meter:Reset, and a second take of 3 bars is
 // measured on its own, anchored at its first note (bar 1's line = that note's time).
 TEST(MeterInLilv, ResetTriggerStartsANewTake) {
-    Lv2TestHost host(meter::uris::plugin, with_worker(true));
-    host.activate();
+    Lv2TestHost host(meter::uris::plugin, meter_options());
     play_melody(host, symbols::human_in, first, beat, 4 * bars);
     play_chords(host, symbols::partner_in, first + 960, bar, bars);
     host.run(take_length);
@@ -364,16 +385,17 @@ TEST(MeterInLilv, ResetTriggerStartsANewTake) {
 // frames): the human plays 3 bars of quarter notes (24000 frames apart), the partner 20 ms late,
 // and the bar lines of the new take are 2 s apart.
 TEST(MeterInLilv, ANewTempoRebuildsTheAnalyzerThroughTheWorker) {
-    Lv2TestHost host(meter::uris::plugin, with_worker(true));
-    host.activate();
+    Lv2TestHost host(meter::uris::plugin, meter_options());
     host.run(2560);
     take_meter_messages(host);
     ASSERT_EQ(host.work_done(), 0u);
 
     host.control(symbols::tempo) = 120.0f;
-    host.run(256); // requests the rebuild; the worker builds; the response swaps it in
+    host.run(256); // requests the rebuild, which the worker's thread builds
+    ASSERT_TRUE(host.wait_for_work(1));
     EXPECT_EQ(host.work_done(), 1u);
-    host.run(256); // announces the new take
+    // The response swaps it in after the next period's run; the period after announces the take.
+    host.run(2 * 256);
     std::vector<MeterMessage> messages = take_meter_messages(host);
     ASSERT_EQ(messages.size(), 1u);
     EXPECT_EQ(messages[0].kind, Kind::reset);
@@ -393,13 +415,17 @@ TEST(MeterInLilv, ANewTempoRebuildsTheAnalyzerThroughTheWorker) {
     EXPECT_EQ(host.allocations(), 0u);
 }
 
-// Without work:schedule the grid settings are read at activation only. The human plays at 120
-// BPM (notes every 0.5 s) against the 90 BPM default grid after the tempo control was set to 120
-// while active: bar 2's line stays 8/3 s after bar 1's (its heavy beat is the note at 2.5 s,
-// within 0.25 s of it). After deactivate and activate, the same playing gives lines 2 s apart.
+// Without a worker to build the Analyzer the grid settings are read at activation only. The
+// product's host always offers work:schedule; here its queue has no room for a request (as when
+// it is full), which leaves the meter as a host without a worker does: it asks again every
+// period, and no rebuild comes. The human plays at 120 BPM (notes every 0.5 s) against the 90 BPM
+// default grid after the tempo control was set to 120 while active: bar 2's line stays 8/3 s
+// after bar 1's (its heavy beat is the note at 2.5 s, within 0.25 s of it). After deactivate and
+// activate (the host's, for a new block length), the same playing gives lines 2 s apart.
 TEST(MeterInLilv, WithoutAWorkerNewSettingsApplyAtActivation) {
-    Lv2TestHost host(meter::uris::plugin, with_worker(false));
-    host.activate();
+    Lv2TestHost::Options options = meter_options();
+    options.worker_queue = 8; // less than any request
+    Lv2TestHost host(meter::uris::plugin, options);
     host.control(symbols::tempo) = 120.0f;
     const auto play_and_take = [&host] {
         const std::uint64_t start = host.clock() + 4800;
@@ -410,8 +436,9 @@ TEST(MeterInLilv, WithoutAWorkerNewSettingsApplyAtActivation) {
                                                                 : -1.0;
     };
     EXPECT_NEAR(play_and_take(), bar_seconds, tolerance);
-    host.deactivate();
-    host.activate();
+    EXPECT_GT(host.work_refused(), 0u);
+    EXPECT_EQ(host.work_done(), 0u);
+    host.set_block_length(512);
     EXPECT_NEAR(play_and_take(), 2.0, tolerance);
     EXPECT_EQ(host.allocations(), 0u);
 }
@@ -419,9 +446,8 @@ TEST(MeterInLilv, WithoutAWorkerNewSettingsApplyAtActivation) {
 // With no room on notify (a buffer smaller than an empty sequence) nothing is written, and
 // nothing is lost: once there is room again, the reset and all 8 bars arrive whole, in order.
 TEST(MeterInLilv, BarsThatFindNoRoomOnNotifyComeLater) {
-    Lv2TestHost host(meter::uris::plugin, with_worker(true));
+    Lv2TestHost host(meter::uris::plugin, meter_options());
     host.set_output_capacity(symbols::notify, 8);
-    host.activate();
     play_melody(host, symbols::human_in, first, beat, 4 * bars);
     play_chords(host, symbols::partner_in, first + 960, bar, bars);
     host.run(take_length);

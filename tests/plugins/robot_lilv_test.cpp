@@ -1,8 +1,8 @@
-// The Duet Robot in a real LV2 host (lilv, the bundle from the build tree), run in real time:
-// its control thread keeps the steady clock, so the host paces its periods to it. Cues go in as
-// MIDI, the simulated or emulated hand's keys come out as MIDI, and the arm is driven in all
-// three modes — the last through the real RTDE client against an emulated controller on
-// loopback that the test kills and brings back.
+// The Duet Robot in the product's LV2 host (host::Instance through Lv2TestHost, the bundle from
+// the build tree), run in real time: its control thread keeps the steady clock, so the host paces
+// its periods to it. Cues go in as MIDI, the simulated or emulated hand's keys come out as MIDI,
+// and the arm is driven in all three modes — the last through the real RTDE client against an
+// emulated controller on loopback that the test kills and brings back.
 #include "../core/arm/loopback_controller.hpp"
 #include "lv2_test_host.hpp"
 #include "robot/keyboard.hpp"
@@ -47,14 +47,14 @@ constexpr std::uint32_t period = 256;
 Lv2TestHost::Options options() {
     Lv2TestHost::Options o;
     o.sample_rate = rate;
-    o.log = true;
+    o.block_length = period;
     return o;
 }
 
 /// Runs the host in real time: each period when the wall clock reaches it.
 class RealTimeHost {
 public:
-    RealTimeHost() : host(robot_plugin::uris::plugin, options()) { host.activate(); }
+    RealTimeHost() : host(robot_plugin::uris::plugin, options()) {}
 
     /// Runs periods until `done` or `seconds` of the host's clock have passed; whether it held.
     bool run_until(const std::function<bool()>& done, double seconds = 30.0) {
@@ -73,7 +73,7 @@ public:
         const auto due = start_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                       std::chrono::duration<double>(host.clock() / rate));
         std::this_thread::sleep_until(due);
-        host.run(frames, period);
+        host.run(frames);
         keys_.push_back({});
         for (const auto& atom : host.take_output(symbols::keys_out))
             if (atom.atom().size == 3)
@@ -137,11 +137,8 @@ public:
     template <class Write>
     void patch_set(const char* property, Write write_value) {
         std::array<std::uint8_t, 512> buffer{};
-        LV2_URID_Map map{this, [](LV2_URID_Map_Handle h, const char* uri) {
-                             return static_cast<RealTimeHost*>(h)->host.map(uri);
-                         }};
         LV2_Atom_Forge forge;
-        lv2_atom_forge_init(&forge, &map);
+        lv2_atom_forge_init(&forge, host.map_feature());
         lv2_atom_forge_set_buffer(&forge, buffer.data(), buffer.size());
         LV2_Atom_Forge_Frame frame;
         auto* object = reinterpret_cast<LV2_Atom*>(
