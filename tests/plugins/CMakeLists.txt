@@ -41,7 +41,7 @@ target_include_directories(duet_test_lv2_host PUBLIC
 target_link_libraries(duet_test_lv2_host PUBLIC duet_host duet_test_support PkgConfig::LILV
                       PkgConfig::LV2 PRIVATE duet_warnings)
 
-# The meter in a lilv host, counting the plugin's allocations.
+# The meter in the test host (host::Instance), counting the plugin's allocations.
 add_executable(duet_test_plugins_meter meter_lilv_test.cpp)
 target_link_libraries(duet_test_plugins_meter PRIVATE duet_test_lv2_host duet_allocation_counter
                       duet_warnings GTest::gtest_main)
@@ -49,7 +49,7 @@ add_dependencies(duet_test_plugins_meter duet_lv2_meter)
 gtest_discover_tests(duet_test_plugins_meter DISCOVERY_TIMEOUT 30
                      PROPERTIES LABELS "plugins" ENVIRONMENT "LV2_PATH=${DUET_LV2_BUILD_DIR}")
 
-# The accompanist in a lilv host, counting the plugin's allocations; it runs accompany::Engine
+# The accompanist in the test host, counting the plugin's allocations; it runs accompany::Engine
 # directly too, to compare.
 add_executable(duet_test_plugins_accompanist accompanist_lilv_test.cpp)
 target_include_directories(duet_test_plugins_accompanist PRIVATE
@@ -60,7 +60,7 @@ add_dependencies(duet_test_plugins_accompanist duet_lv2_accompanist)
 gtest_discover_tests(duet_test_plugins_accompanist DISCOVERY_TIMEOUT 30
                      PROPERTIES LABELS "plugins" ENVIRONMENT "LV2_PATH=${DUET_LV2_BUILD_DIR}")
 
-# The robot in a lilv host, in real time (its control thread keeps the wall clock): the simulated
+# The robot in the test host, in real time (its control thread keeps the wall clock): the simulated
 # arm, the emulator in process, and an emulated controller on loopback that the test kills.
 add_executable(duet_test_plugins_robot robot_lilv_test.cpp)
 target_include_directories(duet_test_plugins_robot PRIVATE "${PROJECT_SOURCE_DIR}/plugins/robot.lv2")
