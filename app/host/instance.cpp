@@ -231,7 +231,8 @@ void Instance::process(std::uint32_t frames, std::int64_t clock, PortIo& io) noe
     const PluginLog::AudioThreadScope audio_thread;
     // When the clock is not where the plugin's last period left it, the plugin is told where it
     // is: a time:Position on each input that takes one.
-    const bool clock_moved = !clock_known_ || clock != next_clock_;
+    const bool activated_again = tell_clock_.exchange(false, std::memory_order_acquire);
+    const bool clock_moved = activated_again || !clock_known_ || clock != next_clock_;
     clock_known_ = true;
     next_clock_ = clock + frames;
     LilvInstance* instance = instance_.get();
@@ -304,6 +305,8 @@ void Instance::set_block_length(std::uint32_t frames) {
         options->set(lilv_instance_get_handle(instance_.get()), features_->options());
     lilv_instance_activate(instance_.get());
     plugin_active_ = true;
+    // Activated, a plugin forgets where the host's clock was (the meter's time starts again).
+    tell_clock_.store(true, std::memory_order_release);
     block_length_.store(frames, std::memory_order_release);
 }
 

@@ -235,7 +235,8 @@ public:
     /// Process thread: runs one period of `frames` frames beginning at `clock`, the host's clock
     /// (a frame count that only grows while the transport rolls). When `clock` is not where the
     /// last period left it (the first period, cycles the backend skipped, periods this instance
-    /// missed), every input that supports time:Position is told where it is.
+    /// missed), and after the plugin was activated again, every input that supports
+    /// time:Position is told where it is.
     void process(std::uint32_t frames, std::int64_t clock, PortIo& io) noexcept;
 
 private:
@@ -327,6 +328,9 @@ private:
     /// period), and where that period left it.
     bool clock_known_ = false;
     std::int64_t next_clock_ = 0;
+    /// Raised when the plugin was activated again (set_block_length): the next period tells it
+    /// where the clock is.
+    std::atomic<bool> tell_clock_{false};
     std::atomic<std::uint64_t> periods_{0};
     std::atomic<std::uint64_t> skipped_{0};
     std::atomic<std::size_t> midi_dropped_{0};

@@ -227,21 +227,22 @@ enum class Telling {
               ///< the meter starts counting anyway)
 };
 
-void play_with_a_skip(Lv2TestHost& host, Telling telling) {
+// The take from frame `origin` on the host's clock.
+void play_with_a_skip(Lv2TestHost& host, Telling telling, std::uint64_t origin = 0) {
     if (telling == Telling::queued)
         host.queue_position(symbols::human_in, 0); // where the clock is at the start, as hosts do
-    play_melody(host, symbols::human_in, first, beat, 4 * bars);
-    play_chords(host, symbols::partner_in, first + 960, bar, bars);
-    const std::uint64_t skip_at = first + 3 * bar + 3 * beat / 2;
+    play_melody(host, symbols::human_in, origin + first, beat, 4 * bars);
+    play_chords(host, symbols::partner_in, origin + first + 960, bar, bars);
+    const std::uint64_t skip_at = origin + first + 3 * bar + 3 * beat / 2;
     const std::uint64_t skip = 14400;
-    host.run(skip_at);
+    host.run(skip_at - host.clock());
     if (telling == Telling::instance)
         host.skip(skip);
     else
         host.skip_unannounced(skip);
     if (telling == Telling::queued)
         host.queue_position(symbols::human_in, host.clock());
-    host.run(take_length - host.clock());
+    host.run(origin + take_length - host.clock());
 }
 
 void expect_every_bar_on_the_hosts_clock(Lv2TestHost& host) {
@@ -268,6 +269,18 @@ TEST(MeterInLilv, FollowsTheProductHostsClockAcrossSkippedCycles) {
     Lv2TestHost host(meter::uris::plugin, meter_options());
     play_with_a_skip(host, Telling::instance);
     expect_every_bar_on_the_hosts_clock(host);
+}
+
+// A new block length deactivates and activates the meter, which then forgets where the host's
+// clock is: the Instance tells it again, so that it follows a later skip.
+TEST(MeterInLilv, FollowsTheProductHostsClockAcrossSkippedCyclesAfterANewBlockLength) {
+    Lv2TestHost host(meter::uris::plugin, meter_options());
+    host.run(2560);
+    host.set_block_length(512);
+    play_with_a_skip(host, Telling::instance, host.clock());
+    EXPECT_EQ(host.control(symbols::bars_measured), 8.0f);
+    EXPECT_NEAR(host.control(symbols::mean_abs_tg), 0.020, float_tolerance);
+    EXPECT_EQ(host.allocations(), 0u);
 }
 
 TEST(MeterInLilv, WithoutTheHostsPositionASkipLosesTheBarsAfterIt) {
