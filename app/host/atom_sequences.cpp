@@ -59,11 +59,14 @@ bool append_midi(LV2_Atom_Sequence* sequence, std::uint32_t capacity, std::int64
         lv2_atom_pad_size(static_cast<std::uint32_t>(sizeof(LV2_Atom_Event) + size));
     if (used + needed > capacity)
         return false;
-    auto* out = reinterpret_cast<LV2_Atom_Event*>(reinterpret_cast<std::uint8_t*>(sequence) + used);
-    out->time.frames = frame;
-    out->body.type = urids.midi_event;
-    out->body.size = size;
-    std::memcpy(out + 1, data, size);
+    // Written byte-wise: an input sequence may be only 4-byte aligned.
+    LV2_Atom_Event header{};
+    header.time.frames = frame;
+    header.body.size = size;
+    header.body.type = urids.midi_event;
+    auto* out = reinterpret_cast<std::uint8_t*>(sequence) + used;
+    std::memcpy(out, &header, sizeof header);
+    std::memcpy(out + sizeof header, data, size);
     sequence->atom.size += static_cast<std::uint32_t>(needed);
     return true;
 }
@@ -75,9 +78,10 @@ bool append_atom(LV2_Atom_Sequence* sequence, std::uint32_t capacity, std::int64
         static_cast<std::uint32_t>(sizeof(LV2_Atom_Event::time) + sizeof(LV2_Atom) + atom.size));
     if (used + needed > capacity)
         return false;
-    auto* out = reinterpret_cast<LV2_Atom_Event*>(reinterpret_cast<std::uint8_t*>(sequence) + used);
-    out->time.frames = frame;
-    std::memcpy(&out->body, &atom, sizeof(LV2_Atom) + atom.size);
+    // Written byte-wise: an input sequence may be only 4-byte aligned.
+    auto* out = reinterpret_cast<std::uint8_t*>(sequence) + used;
+    std::memcpy(out, &frame, sizeof(LV2_Atom_Event::time));
+    std::memcpy(out + sizeof(LV2_Atom_Event::time), &atom, sizeof(LV2_Atom) + atom.size);
     sequence->atom.size += static_cast<std::uint32_t>(needed);
     return true;
 }

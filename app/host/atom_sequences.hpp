@@ -31,8 +31,9 @@ struct MidiCounts {
 
 /// The host's side of a port's atom sequence, whatever carries it on (JACK MIDI, an offline
 /// graph's next plugin). `capacity` is the size in bytes of the whole buffer holding the
-/// sequence (its atom header included); sequences must be 8-byte aligned. None of these
-/// functions allocates, locks or throws.
+/// sequence (its atom header included). Output sequences must be 8-byte aligned; input
+/// sequences need only be 4-byte aligned (InstanceOptions::atom_input_offset): events are written
+/// into them byte-wise. None of these functions allocates, locks or throws.
 
 /// An empty input sequence (nothing connected, or a paused period), ready to be appended to.
 void clear_input_sequence(LV2_Atom_Sequence* sequence, const AtomUrids& urids) noexcept;

@@ -49,8 +49,8 @@ struct InstanceOptions {
     std::size_t worker_queue = 65536;
     /// Bytes into their 8-byte aligned buffers at which atom inputs begin: 0, or 4 to hand the
     /// plugin sequences only 4-byte aligned, as jalv 1.6.6 does, so that a plugin can be tested
-    /// against such hosts. A backend's midi_in must then write without assuming 8-byte alignment
-    /// (append_midi assumes it). Throws HostError for other values.
+    /// against such hosts (the host's appends, atom_sequences.hpp, write byte-wise). Throws
+    /// HostError for other values.
     std::uint32_t atom_input_offset = 0;
 };
 

@@ -10,30 +10,6 @@
 #include <lv2/atom/util.h>
 
 namespace duet::test {
-namespace {
-
-// Appends an event to `sequence`, which may be only 4-byte aligned (InstanceOptions::
-// atom_input_offset): written byte-wise, as such a host writes it.
-bool append_event(LV2_Atom_Sequence* sequence, std::uint32_t capacity, std::int64_t frame,
-                  LV2_URID type, const std::vector<std::uint8_t>& body) noexcept {
-    const std::uint64_t used = sizeof(LV2_Atom) + std::uint64_t{sequence->atom.size};
-    const auto size = static_cast<std::uint32_t>(body.size());
-    const std::uint32_t padded = lv2_atom_pad_size(sizeof(LV2_Atom_Event) + size);
-    if (used + padded > capacity)
-        return false;
-    LV2_Atom_Event header{};
-    header.time.frames = frame;
-    header.body.size = size;
-    header.body.type = type;
-    auto* at = reinterpret_cast<std::uint8_t*>(sequence) + used;
-    std::memset(at, 0, padded);
-    std::memcpy(at, &header, sizeof header);
-    std::memcpy(at + sizeof header, body.data(), size);
-    sequence->atom.size += padded;
-    return true;
-}
-
-} // namespace
 
 QueuedPortIo::QueuedPortIo(const host::Instance& instance, std::uint32_t atom_capacity)
     : urids_(instance.atom_urids()), outputs_(instance.ports().size()) {
@@ -54,7 +30,13 @@ void QueuedPortIo::queue(std::uint32_t port, std::uint64_t frame, LV2_URID type,
     const auto later =
         std::upper_bound(queued_.begin(), queued_.end(), frame,
                          [](std::uint64_t f, const Queued& queued) { return f < queued.frame; });
-    queued_.insert(later, Queued{frame, port, type, std::move(body)});
+    // The atom, header and body, in 8-byte words.
+    std::vector<std::uint64_t> atom((sizeof(LV2_Atom) + body.size() + 7) / 8);
+    const LV2_Atom header{static_cast<std::uint32_t>(body.size()), type};
+    std::memcpy(atom.data(), &header, sizeof header);
+    std::memcpy(reinterpret_cast<std::uint8_t*>(atom.data()) + sizeof header, body.data(),
+                body.size());
+    queued_.insert(later, Queued{frame, port, std::move(atom)});
 }
 
 void QueuedPortIo::set_output_capacity(std::uint32_t port, std::uint32_t bytes) {
@@ -109,7 +91,8 @@ void QueuedPortIo::midi_in(std::uint32_t index, LV2_Atom_Sequence* sequence, std
             continue;
         const std::int64_t frame =
             atom.frame < clock_ ? 0 : static_cast<std::int64_t>(atom.frame - clock_);
-        if (!append_event(sequence, capacity, frame, atom.type, atom.body)) {
+        if (!host::append_atom(sequence, capacity, frame,
+                               *reinterpret_cast<const LV2_Atom*>(atom.atom.data()))) {
             ++counts.dropped;
             overflowed_ = true;
         }

@@ -55,8 +55,7 @@ private:
     struct Queued {
         std::uint64_t frame = 0;
         std::uint32_t port = 0;
-        LV2_URID type = 0;
-        std::vector<std::uint8_t> body;
+        std::vector<std::uint64_t> atom; ///< header, then body
     };
     struct Output {
         std::vector<std::uint64_t> copy; ///< the sequence of the latest period (8-byte aligned)
