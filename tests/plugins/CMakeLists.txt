@@ -1,5 +1,6 @@
 # Tests of the LV2 plugins: their bundles under lv2_validate, the binaries' exported symbols, the
-# meter and the accompanist in a lilv host, and both under jalv against a private jackd.
+# meter, the accompanist and the robot in the product's host (host::Instance), and under jalv
+# against a private jackd.
 pkg_check_modules(LILV REQUIRED IMPORTED_TARGET lilv-0)
 pkg_check_modules(LV2 REQUIRED IMPORTED_TARGET lv2)
 find_program(LV2_VALIDATE lv2_validate REQUIRED)
@@ -31,14 +32,16 @@ add_test(NAME lv2_validate_reports_a_broken_bundle
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/validate_bundle.cmake)
 set_tests_properties(lv2_validate_reports_a_broken_bundle PROPERTIES LABELS "plugins")
 
-# Shared by the host tests: the lilv test host, the meter's notify decoder, the allocation counter.
-add_library(duet_test_lv2_host STATIC lv2_test_host.cpp meter_messages.cpp)
+# Shared by the host tests: the test host (a backend of the product's host::Instance), plain lilv
+# instances for feature checks, the meter's notify decoder.
+add_library(duet_test_lv2_host STATIC lv2_test_host.cpp queued_port_io.cpp plain_instance.cpp
+            meter_messages.cpp)
 target_include_directories(duet_test_lv2_host PUBLIC
     "${CMAKE_CURRENT_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}/plugins/meter.lv2")
-target_link_libraries(duet_test_lv2_host PUBLIC duet_test_support PkgConfig::LILV PkgConfig::LV2
-                      PRIVATE duet_warnings)
+target_link_libraries(duet_test_lv2_host PUBLIC duet_host duet_test_support PkgConfig::LILV
+                      PkgConfig::LV2 PRIVATE duet_warnings)
 
-# The meter in a lilv host, counting the plugin's allocations.
+# The meter in the test host (host::Instance), counting the plugin's allocations.
 add_executable(duet_test_plugins_meter meter_lilv_test.cpp)
 target_link_libraries(duet_test_plugins_meter PRIVATE duet_test_lv2_host duet_allocation_counter
                       duet_warnings GTest::gtest_main)
@@ -46,7 +49,7 @@ add_dependencies(duet_test_plugins_meter duet_lv2_meter)
 gtest_discover_tests(duet_test_plugins_meter DISCOVERY_TIMEOUT 30
                      PROPERTIES LABELS "plugins" ENVIRONMENT "LV2_PATH=${DUET_LV2_BUILD_DIR}")
 
-# The accompanist in a lilv host, counting the plugin's allocations; it runs accompany::Engine
+# The accompanist in the test host, counting the plugin's allocations; it runs accompany::Engine
 # directly too, to compare.
 add_executable(duet_test_plugins_accompanist accompanist_lilv_test.cpp)
 target_include_directories(duet_test_plugins_accompanist PRIVATE
@@ -57,7 +60,7 @@ add_dependencies(duet_test_plugins_accompanist duet_lv2_accompanist)
 gtest_discover_tests(duet_test_plugins_accompanist DISCOVERY_TIMEOUT 30
                      PROPERTIES LABELS "plugins" ENVIRONMENT "LV2_PATH=${DUET_LV2_BUILD_DIR}")
 
-# The robot in a lilv host, in real time (its control thread keeps the wall clock): the simulated
+# The robot in the test host, in real time (its control thread keeps the wall clock): the simulated
 # arm, the emulator in process, and an emulated controller on loopback that the test kills.
 add_executable(duet_test_plugins_robot robot_lilv_test.cpp)
 target_include_directories(duet_test_plugins_robot PRIVATE "${PROJECT_SOURCE_DIR}/plugins/robot.lv2")
