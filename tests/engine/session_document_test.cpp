@@ -21,21 +21,24 @@ protected:
     Session demo() const {
         return demo_session(duet::test::resource("melodies/frere_jacques.mid"), suffix);
     }
-    /// Waits until the document has taken its baseline (a second after opening).
-    static bool settle(SessionDocument& document) {
-        return eventually([&] {
-            document.check_dirty();
-            return document.settled();
-        });
+    /// Opens the demo, waits until the document has taken its baseline (a second after
+    /// opening) and saves it to `file`; false when it never settled.
+    bool open_saved_demo(SessionDocument& document, const std::filesystem::path& file) const {
+        document.open(demo());
+        if (!eventually([&] {
+                document.check_dirty();
+                return document.settled();
+            }))
+            return false;
+        document.save(file);
+        return !document.check_dirty();
     }
 };
 
 TEST_F(SessionDocumentTest, ASessionThatDoesNotOpenLeavesThePreviousOneAsItWas) {
     ScratchDir dir("session-document-fallback");
     SessionDocument document(options());
-    document.open(demo());
-    ASSERT_TRUE(settle(document));
-    document.save(dir.path / "demo.json");
+    ASSERT_TRUE(open_saved_demo(document, dir.path / "demo.json"));
     document.rehearsal()->accompanist()->set_control("octave", 5.0f);
     EXPECT_TRUE(document.check_dirty());
 
@@ -56,10 +59,7 @@ TEST_F(SessionDocumentTest, ASessionThatDoesNotOpenLeavesThePreviousOneAsItWas) 
 TEST_F(SessionDocumentTest, EditsReopenTheSessionAndKeepWhatCountsAsSaved) {
     ScratchDir dir("session-document-edits");
     SessionDocument document(options());
-    document.open(demo());
-    ASSERT_TRUE(settle(document));
-    document.save(dir.path / "demo.json");
-    EXPECT_FALSE(document.check_dirty());
+    ASSERT_TRUE(open_saved_demo(document, dir.path / "demo.json"));
 
     document.add_plugin(meter_uri);
     ASSERT_NE(document.rehearsal(), nullptr);
