@@ -84,6 +84,7 @@ void PluginLog::deliver(LV2_URID type, std::string_view text) {
 }
 
 void PluginLog::flush() {
+    const std::lock_guard one_consumer(flush_mutex_);
     std::array<char, sizeof(LV2_URID) + 512> message{};
     for (;;) {
         const std::int64_t size = ring_.pop(message.data(), message.size());

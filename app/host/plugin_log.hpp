@@ -38,7 +38,8 @@ public:
 
     LV2_Log_Log* feature() { return &log_; }
 
-    /// Hands the messages queued by the audio thread to the sink. One thread only (the worker).
+    /// Hands the messages queued by the audio thread to the sink. Any non-real-time thread (the
+    /// worker's idle task, an owner that outruns it): one at a time takes from the ring.
     void flush();
     /// Audio-thread messages lost because the ring was full.
     std::size_t dropped() const { return dropped_.load(std::memory_order_relaxed); }
@@ -69,6 +70,7 @@ private:
     ByteRing ring_{16384}; ///< audio thread → flush(): the type's URID, then the text
     std::atomic<std::size_t> dropped_{0};
     std::mutex deliver_mutex_; ///< one message at a time into the sink (non-real-time threads)
+    std::mutex flush_mutex_;   ///< one flush() at a time: the ring has one consumer
 };
 
 } // namespace duet::host
