@@ -8,6 +8,7 @@
 #include "accompany/engine.hpp"
 #include "accompany/humanize.hpp"
 #include "accompany/offline.hpp"
+#include "clean_takes.hpp"
 #include "jack/midi_player.hpp"
 #include "jack/midi_recorder.hpp"
 #include "jalv_process.hpp"
@@ -128,11 +129,12 @@ TEST_F(AccompanistUnderJalv, PlaysTheChordsOfAMelodyFedThroughJack) {
 
     // JACK keeps time sample-accurately only in periods without xruns; a take that overlapped
     // one is played again, once the accompanist has ended the phrase.
-    constexpr int attempts = 4;
+    const duet::test::CleanTakeBudget budget;
+    int attempts = 0;
     bool clean = false;
     jack_nframes_t start = 0;
     std::vector<jack::MidiEvent> chord_events, cue_events;
-    for (int attempt = 0; attempt < attempts && !clean; ++attempt) {
+    for (; !clean && budget.another(attempts); ++attempts) {
         ASSERT_TRUE(eventually([&] { return output(symbols::bar) == 0.0f; }, 30s)) << jalv.output();
         chords.drain();
         cues.drain();
@@ -270,12 +272,12 @@ TEST_P(HumanMelodyUnderJalv, PlaysTheOfflineEnginesChords) {
 
     const auto length = std::chrono::seconds(
         10 + static_cast<long>(human.messages.back().frame / static_cast<std::int64_t>(48000)));
-    constexpr int attempts = 4;
+    const duet::test::CleanTakeBudget budget;
     bool clean = false;
     std::int64_t start = 0;
     std::vector<jack::MidiEvent> chord_events;
     int played = 0; // takes the plugin heard (it remembers the bars of each)
-    for (int attempt = 0; attempt < attempts && !clean; ++attempt, ++played) {
+    for (; !clean && budget.another(played); ++played) {
         ASSERT_TRUE(eventually([&] { return output(symbols::bar) == 0.0f; }, 30s)) << jalv.output();
         chords.drain();
         const std::size_t xruns = player.client().xruns();
@@ -289,7 +291,7 @@ TEST_P(HumanMelodyUnderJalv, PlaysTheOfflineEnginesChords) {
         chord_events = chords.drain();
         clean = player.client().xruns() == xruns && player.late_events() == late;
     }
-    ASSERT_TRUE(clean) << "every one of " << attempts << " takes overlapped an xrun";
+    ASSERT_TRUE(clean) << "every one of " << played << " takes overlapped an xrun";
     EXPECT_EQ(chords.overflowed(), 0u);
     std::vector<Event> recorded;
     for (const jack::MidiEvent& m : chord_events)
