@@ -59,10 +59,6 @@ void SessionDocument::open(const Session& session, const std::filesystem::path& 
     opened_at_ = std::chrono::steady_clock::now();
 }
 
-void SessionDocument::open_file(const std::filesystem::path& file) {
-    open(Session::load(file), file); // validated whole before anything closes
-}
-
 Session SessionDocument::current() {
     if (!supervisor_)
         throw SessionDocumentError("no session is open");

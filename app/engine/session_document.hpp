@@ -46,9 +46,6 @@ public:
     /// Opens `session`, saved in `file` (empty: a session never saved), in place of the open one.
     /// Throws SessionDocumentError when it does not open, after reopening the previous session.
     void open(const Session& session, const std::filesystem::path& file = {});
-    /// Reads `file` whole and opens it; a file that does not read (SessionError) throws before
-    /// anything closes.
-    void open_file(const std::filesystem::path& file);
     /// Saves the session as it is now to `file`, which becomes the document's file and baseline.
     /// Throws (SessionDocumentError when none is open, or Session::save's errors).
     void save(const std::filesystem::path& file);
@@ -95,7 +92,8 @@ public:
 
 private:
     RehearsalOptions options_for(const std::filesystem::path& file) const;
-    /// Opens `session` as open() does and, on success, sets `file`; returns the error.
+    /// Opens `changed` in place of the session, from the same file, keeping what counts as saved
+    /// whether it opens or not; throws as open() does.
     void reopen_with(const Session& changed);
     Rehearsal& require_rehearsal();
 

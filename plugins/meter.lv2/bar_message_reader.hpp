@@ -49,12 +49,11 @@ public:
     /// object of known properties of the right types.
     std::optional<BarMessage> read(std::int64_t frame, LV2_URID type, const std::uint8_t* body,
                                    std::uint32_t size, std::string& problem) const {
-        if (type != object_ || size < sizeof(LV2_Atom_Object_Body)) {
-            problem = "an atom that is not an object";
+        const std::optional<std::vector<std::uint64_t>> aligned =
+            aligned_object(object_, type, body, size, problem);
+        if (!aligned)
             return std::nullopt;
-        }
-        const std::vector<std::uint64_t> aligned = aligned_atom(type, body, size);
-        const auto* object = aligned_atom_of<LV2_Atom_Object>(aligned);
+        const auto* object = aligned_atom_of<LV2_Atom_Object>(*aligned);
         BarMessage message;
         message.frame = frame;
         if (object->body.otype == reset_) {
