@@ -67,6 +67,7 @@ melodies have) is judged the same way in a second table, against the chords writ
   --song-prior N
   --song-from S
   --song-horizon S
+  --credible-share R
   --harmony-model       print the harmony model learnt from the training songs (as the C++
                         initialiser of accompany::HarmonyModel::pop909()) and stop
   --summary-into FILE   also replace the judge's table at the top of FILE (a model report)
@@ -235,7 +236,7 @@ int judge_accompaniment(std::span<char* const> argv) {
                     {"--pop909", "--songs", "--part", "--limit", "--model", "--robot-lead",
                      "--evidence-weight", "--model-weight", "--recall-weight", "--hold-weight",
                      "--change-cost", "--song-prior", "--song-from", "--song-horizon",
-                     "--summary-into", "--json", "-o", "--output"},
+                     "--credible-share", "--summary-into", "--json", "-o", "--output"},
                     {"--help", "-h", "--harmony-model"});
     if (args.has("--help") || args.has("-h")) {
         std::fputs(kUsage, stdout);
@@ -289,6 +290,7 @@ int judge_accompaniment(std::span<char* const> argv) {
     tuning.song_horizon = args.number_or("--song-horizon", tuning.song_horizon, 0, 64);
     tuning.hold_weight = args.number_or("--hold-weight", tuning.hold_weight, 0, 1);
     tuning.change_cost = args.number_or("--change-cost", tuning.change_cost, 0, 16);
+    tuning.credible_share = args.number_or("--credible-share", tuning.credible_share, 0, 1);
 
     const auto engine_row = [&](std::string name, auto change) {
         EngineRow row{std::move(name), {}};
@@ -425,14 +427,17 @@ int judge_accompaniment(std::span<char* const> argv) {
            << fixed(statistics.model.chord_tone_share, 3) << ".\n\n"
            << "The chooser's tuning was chosen on the validation part (`--part validation`, "
               "sweeping `--change-cost`, `--model-weight`, `--recall-weight`, `--hold-weight`, "
-              "`--evidence-weight`, `--song-prior`, `--song-from` and `--song-horizon`, and "
+              "`--evidence-weight`, `--song-prior`, `--song-from`, `--song-horizon` and "
+              "`--credible-share`, and "
               "the bundled tunes beside it), never on the test part: evidence weight "
            << fixed(tuning.evidence_weight, 2) << ", hold weight " << fixed(tuning.hold_weight, 2)
            << ", model weight β " << fixed(tuning.model_weight, 2) << ", recall weight "
            << fixed(tuning.recall_weight, 2) << ", change cost " << fixed(tuning.change_cost, 3)
            << ", song prior " << fixed(tuning.song_prior, 0) << " sixteenths, from "
            << fixed(tuning.song_from, 0) << " to " << fixed(tuning.song_horizon, 0)
-           << " steps ahead. Strokes and corrections over all songs:\n\n"
+           << " steps ahead, credible share " << fixed(tuning.credible_share, 2)
+           << " (a change goes only to a chord at least that share as likely as the likeliest). "
+              "Strokes and corrections over all songs:\n\n"
            << "| engine row | strokes | corrective strokes |\n|---|---:|---:|\n";
     for (std::size_t r = 0; r < engines.size(); ++r)
         report << "| " << rows[r].name << " | " << rows[r].strokes << " | " << rows[r].corrections

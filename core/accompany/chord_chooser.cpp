@@ -52,6 +52,7 @@ ChordChooser::ChordChooser(const ChooserTuning& tuning, const HarmonyModel& harm
     tuning_.song_prior = finite_in(tuning.song_prior, d.song_prior, 0.0, 1.0e6);
     tuning_.song_horizon = finite_in(tuning.song_horizon, d.song_horizon, 0.0, 64.0);
     tuning_.song_from = finite_in(tuning.song_from, d.song_from, 0.0, 64.0);
+    tuning_.credible_share = finite_in(tuning.credible_share, d.credible_share, 0.0, 1.0);
     harmony_.chord_tone_share = finite_in(harmony.chord_tone_share, 0.7, 0.25, 0.99);
     const double a = harmony_.chord_tone_share;
     emit_in_ = std::pow(a / 3.0, tuning_.evidence_weight);
@@ -209,12 +210,17 @@ ChordChooser::expected_fit(const model::ChordProbabilities& p, int ahead) const 
 music::Chord ChordChooser::choose(std::optional<music::Chord> sounding, int ahead,
                                   const model::ChordProbabilities* next_bar_prior,
                                   music::Token also) const noexcept {
-    const std::array<double, kChords> fit =
-        expected_fit(forecast(ahead, next_bar_prior, also), ahead);
-    // Ties go to the lower index (the order of music::kAllChords).
-    const std::size_t best =
-        static_cast<std::size_t>(std::max_element(fit.begin(), fit.end()) - fit.begin());
+    const model::ChordProbabilities p = forecast(ahead, next_bar_prior, also);
+    const std::array<double, kChords> fit = expected_fit(p, ahead);
     const std::optional<music::Chord> keep = model::valid_chord(sounding);
+    // A change goes to a credible chord only (the likeliest always is; with a forecast that is
+    // not a distribution, every chord); ties go to the lower index (music::kAllChords' order).
+    const double credible = tuning_.credible_share * double(*std::max_element(p.begin(), p.end()));
+    std::size_t best = kChords;
+    for (std::size_t c = 0; c < kChords; ++c)
+        if ((double(p[c]) >= credible || !std::isfinite(credible)) &&
+            (best == kChords || fit[c] > fit[best]))
+            best = c;
     const int target =
         (step_ + std::clamp(ahead, 0, 4 * music::kStepsPerBar)) % music::kStepsPerBar;
     const double margin = tuning_.change_cost / remaining_[static_cast<std::size_t>(target)];

@@ -40,6 +40,12 @@ struct ChooserTuning {
     double song_prior = 32.0;
     double song_from = 2.0;
     double song_horizon = 16.0;
+    /// Which chords a change may go to: those whose forecast probability is at least this share
+    /// of the likeliest's (0: any). The hedge of the expected fit is then a chord that could be
+    /// the harmony, between the likely ones, never one the forecast rules out because it shares
+    /// notes with two likely ones (Em between C and G: Em for the first eight bars of Ode to Joy
+    /// at the robot's lead). The chord sounding is kept by the change cost whatever its share.
+    double credible_share = 0.5;
 };
 
 /// Chooses the chord to strike from what has been heard, sixteenth by sixteenth: the forward
@@ -53,7 +59,8 @@ struct ChooserTuning {
 /// before it sounds) from the forecast there, as the chord with the highest expected fit:
 /// Σ_c' P(c') F(c | c'), F(c | c') = α |c ∩ c'| / 3 + (1 - α)(3 - |c ∩ c'|) / 9, the share of
 /// melody sixteenths expected to be its chord tones if c' sounded. Where the forecast is unsure
-/// this prefers the chord that shares most notes with the likely ones, and the chord sounding now
+/// this prefers the credible chord (credible_share) that shares most notes with the likely ones,
+/// and the chord sounding now
 /// is kept unless another beats it by change_cost sixteenths over the chord's expected remaining
 /// duration (from the harmony model's change probabilities). For a choice made ahead, the share
 /// of each pitch class among a chord's tones and among the others moves towards the melody's

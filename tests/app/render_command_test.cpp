@@ -1,6 +1,7 @@
 // duet-cli render and import-score, run as a user runs them.
 #include "cli_runner.hpp"
 #include "midi/midi_file.hpp"
+#include "music/chord.hpp"
 #include "support/paths.hpp"
 
 #include <cmath>
@@ -128,6 +129,37 @@ TEST(RenderCommand, WithTheArmItsKeysSoundOnTheBarLines) {
         EXPECT_EQ(stroke["keys"].size(), 3u) << stroke.dump();
     }
     EXPECT_FALSE(std::filesystem::exists(dir / "take.wav"));
+}
+
+// The default chain (listening, the shipped LSTM, the arm simulated), as the demo plays it. Bar 2
+// (G F E D, written G) is chosen a second before it, from E E F: the model's likeliest is G, and
+// Em, which shares two notes with C and with G, has the higher expected fit. A hedge must be
+// credible: the bar sounds G, and Em, which once sounded under the first eight bars, under none.
+TEST(RenderCommand, OdeToJoysSecondBarSoundsGThroughTheArm) {
+    const auto dir = test::binary_dir() / "render_test" / "ode_default";
+    const json doc = render("ode_to_joy.mid", dir, "--no-wav");
+    ASSERT_FALSE(doc.is_discarded());
+    EXPECT_EQ(doc["partner"]["what"], "the arm's keys");
+    const auto chord_of = [](const json& stroke) {
+        unsigned mask = 0;
+        for (const json& key : stroke["keys"])
+            mask |= 1U << (key.get<int>() % 12);
+        return music::chord_from_pitch_class_mask(mask);
+    };
+    int in_bar_2 = 0;
+    for (const json& stroke : doc["strokes"]) {
+        const double time = stroke["time"].get<double>();
+        const auto chord = chord_of(stroke);
+        ASSERT_TRUE(chord.has_value()) << stroke.dump();
+        if (time >= kOdeBar - 0.005 && time < 2 * kOdeBar - 0.005) {
+            EXPECT_EQ(*chord, music::Chord::G) << stroke.dump();
+            ++in_bar_2;
+        }
+        if (time < 8 * kOdeBar) {
+            EXPECT_NE(*chord, music::Chord::Em) << stroke.dump();
+        }
+    }
+    EXPECT_GE(in_bar_2, 1);
 }
 
 // The accompanist's flags set its controls by port symbol; the player's make the human.

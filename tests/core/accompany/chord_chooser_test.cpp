@@ -71,6 +71,29 @@ TEST(ChordChooser, WhenUnsureChoosesTheChordSharingMostWithTheLikelyOnes) {
     EXPECT_EQ(chooser.choose(std::nullopt), Chord::Am); // not the argmax, C
 }
 
+TEST(ChordChooser, AChangeGoesOnlyToACredibleChord) {
+    // P(C) 0.45, P(G) 0.45, P(Em) 0.1: Em shares two notes with each, so it scores
+    // 0.45·0.5 + 0.45·0.5 + 0.1·0.7 = 0.52 against C's 0.45·0.7 + 0.45·0.3 + 0.1·0.5 = 0.50 (and
+    // G's, the same). But Em is not credible (0.1 < 0.5 · 0.45): C is chosen, the lower index of
+    // the tie. Sounding already, Em is kept: the change cost protects it whatever its share.
+    const auto prior = only({{Chord::C, 0.45f}, {Chord::G, 0.45f}, {Chord::Em, 0.1f}});
+    const ChordChooser chooser = told(prior);
+    const auto fit = chooser.expected_fit(chooser.forecast());
+    EXPECT_NEAR(fit[at(Chord::Em)], 0.52, 1e-3);
+    EXPECT_NEAR(fit[at(Chord::C)], 0.50, 1e-3);
+    EXPECT_NEAR(fit[at(Chord::G)], 0.50, 1e-3);
+    EXPECT_EQ(chooser.choose(std::nullopt), Chord::C);
+    EXPECT_EQ(chooser.choose(Chord::Em), Chord::Em);
+    // With every chord credible (credible_share 0) the hedge wins.
+    ChooserTuning any;
+    any.credible_share = 0.0;
+    EXPECT_EQ(told(prior, any).choose(std::nullopt), Chord::Em);
+    // At 0.2 Em (0.1 ≥ 0.09) is credible again.
+    ChooserTuning loose;
+    loose.credible_share = 0.2;
+    EXPECT_EQ(told(prior, loose).choose(std::nullopt), Chord::Em);
+}
+
 TEST(ChordChooser, FarAheadTheMelodysOwnPitchClassesWeighIn) {
     // 16 sixteenths of C heard: with song_prior 32 the song's histogram weighs 16 / 48 = 1/3 far
     // ahead, so w(C) = (2/3) / 12 + 1/3 = 7/18 and every other class 1/18. Under G (G B D, whose
