@@ -68,6 +68,7 @@ melodies have) is judged the same way in a second table, against the chords writ
   --song-from S
   --song-horizon S
   --credible-share R
+  --forecast-steps K
   --harmony-model       print the harmony model learnt from the training songs (as the C++
                         initialiser of accompany::HarmonyModel::pop909()) and stop
   --summary-into FILE   also replace the judge's table at the top of FILE (a model report)
@@ -233,10 +234,26 @@ Corpus judge_corpus(std::span<const data::Song* const> songs, std::span<const En
 
 int judge_accompaniment(std::span<char* const> argv) {
     const Args args(argv,
-                    {"--pop909", "--songs", "--part", "--limit", "--model", "--robot-lead",
-                     "--evidence-weight", "--model-weight", "--recall-weight", "--hold-weight",
-                     "--change-cost", "--song-prior", "--song-from", "--song-horizon",
-                     "--credible-share", "--summary-into", "--json", "-o", "--output"},
+                    {"--pop909",
+                     "--songs",
+                     "--part",
+                     "--limit",
+                     "--model",
+                     "--robot-lead",
+                     "--evidence-weight",
+                     "--model-weight",
+                     "--recall-weight",
+                     "--hold-weight",
+                     "--change-cost",
+                     "--song-prior",
+                     "--song-from",
+                     "--song-horizon",
+                     "--credible-share",
+                     "--forecast-steps",
+                     "--summary-into",
+                     "--json",
+                     "-o",
+                     "--output"},
                     {"--help", "-h", "--harmony-model"});
     if (args.has("--help") || args.has("-h")) {
         std::fputs(kUsage, stdout);
@@ -291,6 +308,8 @@ int judge_accompaniment(std::span<char* const> argv) {
     tuning.hold_weight = args.number_or("--hold-weight", tuning.hold_weight, 0, 1);
     tuning.change_cost = args.number_or("--change-cost", tuning.change_cost, 0, 16);
     tuning.credible_share = args.number_or("--credible-share", tuning.credible_share, 0, 1);
+    tuning.forecast_steps = static_cast<int>(
+        args.number_or("--forecast-steps", tuning.forecast_steps, 1, 4 * music::kStepsPerBar + 1));
 
     const auto engine_row = [&](std::string name, auto change) {
         EngineRow row{std::move(name), {}};
@@ -427,8 +446,8 @@ int judge_accompaniment(std::span<char* const> argv) {
            << fixed(statistics.model.chord_tone_share, 3) << ".\n\n"
            << "The chooser's tuning was chosen on the validation part (`--part validation`, "
               "sweeping `--change-cost`, `--model-weight`, `--recall-weight`, `--hold-weight`, "
-              "`--evidence-weight`, `--song-prior`, `--song-from`, `--song-horizon` and "
-              "`--credible-share`, and "
+              "`--evidence-weight`, `--song-prior`, `--song-from`, `--song-horizon`, "
+              "`--credible-share` and `--forecast-steps`, and "
               "the bundled tunes beside it), never on the test part: evidence weight "
            << fixed(tuning.evidence_weight, 2) << ", hold weight " << fixed(tuning.hold_weight, 2)
            << ", model weight β " << fixed(tuning.model_weight, 2) << ", recall weight "

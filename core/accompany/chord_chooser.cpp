@@ -53,6 +53,7 @@ ChordChooser::ChordChooser(const ChooserTuning& tuning, const HarmonyModel& harm
     tuning_.song_horizon = finite_in(tuning.song_horizon, d.song_horizon, 0.0, 64.0);
     tuning_.song_from = finite_in(tuning.song_from, d.song_from, 0.0, 64.0);
     tuning_.credible_share = finite_in(tuning.credible_share, d.credible_share, 0.0, 1.0);
+    tuning_.forecast_steps = std::clamp(tuning.forecast_steps, 1, 4 * music::kStepsPerBar + 1);
     harmony_.chord_tone_share = finite_in(harmony.chord_tone_share, 0.7, 0.25, 0.99);
     const double a = harmony_.chord_tone_share;
     emit_in_ = std::pow(a / 3.0, tuning_.evidence_weight);
@@ -223,7 +224,10 @@ music::Chord ChordChooser::choose(std::optional<music::Chord> sounding, int ahea
             best = c;
     const int target =
         (step_ + std::clamp(ahead, 0, 4 * music::kStepsPerBar)) % music::kStepsPerBar;
-    const double margin = tuning_.change_cost / remaining_[static_cast<std::size_t>(target)];
+    double margin = tuning_.change_cost / remaining_[static_cast<std::size_t>(target)];
+    if (ahead >= tuning_.forecast_steps)
+        margin *=
+            1.0 - finite_in(harmony_.change_at[static_cast<std::size_t>(target)], 0.0, 0.0, 1.0);
     if (keep && fit[static_cast<std::size_t>(music::index(*keep))] + margin >= fit[best])
         return *keep;
     return music::kAllChords[best];

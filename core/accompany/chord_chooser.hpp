@@ -25,6 +25,12 @@ struct ChooserTuning {
     /// the harmony moves on, is higher by this many. The hysteresis that keeps chords from flipping
     /// back and forth, least where the harmony usually changes (a bar line) and most just before.
     double change_cost = 1.5;
+    /// A choice made at least this many steps ahead is a forecast (as at the arm's lead, a second
+    /// early): it chases no note just heard, so it pays the change cost only in the measure that
+    /// the harmony would hold at its step, 1 − change_at (at a bar line, where POP909's harmony
+    /// changes 78 % of the time, a fifth of it). Choices for the next step or so pay it whole.
+    /// 4 * kStepsPerBar + 1: never.
+    int forecast_steps = 4;
     /// The exponent on each sixteenth of a recalled passage (expect_next_bar), heard ahead as
     /// soft evidence for the half bar a choice is for (0: recall is not heard).
     double recall_weight = 1.5;

@@ -134,7 +134,9 @@ TEST(RenderCommand, WithTheArmItsKeysSoundOnTheBarLines) {
 // The default chain (listening, the shipped LSTM, the arm simulated), as the demo plays it. Bar 2
 // (G F E D, written G) is chosen a second before it, from E E F: the model's likeliest is G, and
 // Em, which shares two notes with C and with G, has the higher expected fit. A hedge must be
-// credible: the bar sounds G, and Em, which once sounded under the first eight bars, under none.
+// credible: the bar's downbeat stroke is G and sounds under its G F, and Em, which once sounded
+// under the first eight bars, sounds under none. (Its E D, which C and G fit alike, may be
+// heard under either.)
 TEST(RenderCommand, OdeToJoysSecondBarSoundsGThroughTheArm) {
     const auto dir = test::binary_dir() / "render_test" / "ode_default";
     const json doc = render("ode_to_joy.mid", dir, "--no-wav");
@@ -146,20 +148,23 @@ TEST(RenderCommand, OdeToJoysSecondBarSoundsGThroughTheArm) {
             mask |= 1U << (key.get<int>() % 12);
         return music::chord_from_pitch_class_mask(mask);
     };
-    int in_bar_2 = 0;
+    bool downbeat = false;
     for (const json& stroke : doc["strokes"]) {
         const double time = stroke["time"].get<double>();
         const auto chord = chord_of(stroke);
         ASSERT_TRUE(chord.has_value()) << stroke.dump();
-        if (time >= kOdeBar - 0.005 && time < 2 * kOdeBar - 0.005) {
+        if (std::abs(time - kOdeBar) < 0.005) {
             EXPECT_EQ(*chord, music::Chord::G) << stroke.dump();
-            ++in_bar_2;
+            downbeat = true;
+        }
+        if (time > kOdeBar + 0.005 && time < 1.5 * kOdeBar) {
+            ADD_FAILURE() << "a stroke under bar 2's G F: " << stroke.dump();
         }
         if (time < 8 * kOdeBar) {
             EXPECT_NE(*chord, music::Chord::Em) << stroke.dump();
         }
     }
-    EXPECT_GE(in_bar_2, 1);
+    EXPECT_TRUE(downbeat);
 }
 
 // The accompanist's flags set its controls by port symbol; the player's make the human.

@@ -148,6 +148,40 @@ TEST(ChordChooser, AChangeMustPayForItselfOverWhatIsLeftOfTheChord) {
     EXPECT_EQ(late.choose(std::nullopt), Chord::Am);
 }
 
+TEST(ChordChooser, AChoiceMadeAheadPaysTheChangeCostOnlyWhereTheHarmonyWouldHold) {
+    // Changes at the bar line for certain and on beat 2 (step 4) with probability 1/2, never
+    // elsewhere; a change goes to any other chord evenly. Told C 0.4, Am 0.3, F 0.3 at the bar
+    // line, at step 4 the forecast is C 0.25, Am and F 0.2083, the other four 0.0833 each (half
+    // stays, half moves on by sixths). Am's expected fit there beats C's by
+    // (0.125 + 0.1458 + 0.1042 + 0.0667) - (0.175 + 0.1042 + 0.0625 + 0.0833) = 0.0167.
+    HarmonyModel h = bar_changes(1.0);
+    h.change_at[4] = 0.5;
+    ChooserTuning tuning;
+    tuning.model_weight = 1.0;
+    const auto prior = only({{Chord::C, 0.4f}, {Chord::Am, 0.3f}, {Chord::F, 0.3f}});
+    ChordChooser probe(tuning, h);
+    probe.enter(0, &prior);
+    const auto fit = probe.expected_fit(probe.forecast(4), 4);
+    const double gap = fit[at(Chord::Am)] - fit[at(Chord::C)];
+    EXPECT_NEAR(gap, 0.0167, 1e-3);
+    // A chord struck on step 4 sounds 12 sixteenths (to the bar line): the whole margin is
+    // cost / 12, the forecast's half of it. A cost of 16 gaps puts the gap between the two.
+    tuning.change_cost = 16.0 * gap;
+    ChordChooser at_bar_line(tuning, h); // choosing four steps ahead
+    at_bar_line.enter(0, &prior);
+    EXPECT_EQ(at_bar_line.choose(Chord::C, 4), Chord::Am);
+    ChordChooser just_before(tuning, h); // the same step, one ahead
+    just_before.enter(0, &prior);
+    for (int step = 1; step <= 3; ++step)
+        just_before.enter(step);
+    EXPECT_EQ(just_before.choose(Chord::C, 1), Chord::C);
+    // Never a forecast: the whole cost four steps ahead too.
+    tuning.forecast_steps = 4 * music::kStepsPerBar + 1;
+    ChordChooser whole(tuning, h);
+    whole.enter(0, &prior);
+    EXPECT_EQ(whole.choose(Chord::C, 4), Chord::C);
+}
+
 TEST(ChordChooser, WhatIsHeardOutweighsAWrongModel) {
     // The model says C at the bar line; then a whole beat of A, which C does not hold: A is in
     // F, Am and Dm only. With no change possible within the bar the belief moves among the
