@@ -21,7 +21,7 @@ using duet::test::CountAllocations;
 TEST(Allocation, CounterSeesNewAndMalloc) {
     {
         CountAllocations counter;
-        auto* boxed = new int(3);
+        int* volatile boxed = new int(3); // volatile: an optimised build may drop the pair
         delete boxed;
         EXPECT_GE(counter.count(), 1);
     }
