@@ -48,6 +48,21 @@ PlayerDialog::PlayerDialog(const engine::PlayerSettings& settings, QWidget* pare
     seed_ = new QSpinBox;
     seed_->setRange(0, 1 << 30);
     seed_->setValue(static_cast<int>(settings.seed));
+    change_at_ = new QDoubleSpinBox;
+    change_at_->setRange(0.0, 9999.0);
+    change_at_->setDecimals(1);
+    change_at_->setSingleStep(0.5);
+    change_at_->setPrefix(tr("bar "));
+    change_at_->setSpecialValueText(tr("never"));
+    change_at_->setValue(settings.accelerate_at_bar >= 1.0 ? settings.accelerate_at_bar : 0.0);
+    change_by_ = new QDoubleSpinBox;
+    change_by_->setRange(-80.0, 200.0); // the humanizer takes a change above -90 %
+    change_by_->setSuffix(QStringLiteral(" %"));
+    change_by_->setToolTip(tr("Positive: faster from that bar on; negative: slower"));
+    change_by_->setValue(settings.accelerate_by * 100.0);
+    const auto update_change = [this] { change_by_->setEnabled(change_at_->value() >= 1.0); };
+    connect(change_at_, &QDoubleSpinBox::valueChanged, this, update_change);
+    update_change();
 
     auto* form = new QFormLayout;
     form->addRow(enabled_);
@@ -56,6 +71,8 @@ PlayerDialog::PlayerDialog(const engine::PlayerSettings& settings, QWidget* pare
     form->addRow(tr("Drift period"), period_);
     form->addRow(tr("Onset jitter (sd)"), jitter_);
     form->addRow(tr("Jitter seed"), seed_);
+    form->addRow(tr("Sudden tempo change"), change_at_);
+    form->addRow(tr("Tempo change by"), change_by_);
     auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel);
     connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
     connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
@@ -79,6 +96,10 @@ engine::PlayerSettings PlayerDialog::settings() const {
     s.drift_period_bars = period_->value();
     s.jitter = jitter_->value() / 1000.0;
     s.seed = static_cast<std::uint32_t>(seed_->value());
+    // Below bar 1 there is no change (the spin box's "never"); its size is kept as it was given.
+    s.accelerate_at_bar = change_at_->value() >= 1.0 ? change_at_->value() : 0.0;
+    s.accelerate_by =
+        s.accelerate_at_bar >= 1.0 ? change_by_->value() / 100.0 : given_.accelerate_by;
     return s;
 }
 

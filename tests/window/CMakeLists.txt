@@ -8,7 +8,7 @@ pkg_check_modules(LIBLO REQUIRED IMPORTED_TARGET liblo)
 # The session-manager test talks to the NSM client tests' fake server.
 add_executable(duet_test_window "${PROJECT_SOURCE_DIR}/tests/ui_widgets/main.cpp"
                main_window_test.cpp server_loss_test.cpp nsm_link_test.cpp
-               duet_window_command_test.cpp
+               duet_window_command_test.cpp player_dialog_test.cpp
                "${PROJECT_SOURCE_DIR}/tests/nsm/fake_nsm_server.cpp")
 target_include_directories(duet_test_window PRIVATE "${PROJECT_SOURCE_DIR}/tests/engine"
                            "${PROJECT_SOURCE_DIR}/tests/nsm")
