@@ -4,7 +4,9 @@
 #include "arm/reconnect_backoff.hpp"
 #include "robot/kinematics.hpp"
 
+#include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 #include <ctime>
 #include <exception>
@@ -16,6 +18,12 @@ namespace duet::arm {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+/// s: times on the host's clock closer than this are the same time (a cycle on a period's
+/// boundary, computed from another origin, differs from it only in the last bits).
+constexpr double kStepTolerance = 1e-9;
+/// rad: the simulated joints this close to their target (and no stroke planned) are at rest.
+constexpr double kRestTolerance = 1e-6;
 
 bool usable_rate(double rate) noexcept {
     return rate == 125.0 || rate == 500.0;
@@ -131,7 +139,7 @@ void ArmDriver::on_change(std::function<void(LinkState, std::string_view)> callb
 }
 
 double ArmDriver::now() const noexcept {
-    if (free_wheeling_.load())
+    if (stepping_.load())
         return stepped_now_.load();
     return std::chrono::duration<double>(Clock::now() - epoch_).count() + steady_offset_.load();
 }
@@ -178,10 +186,24 @@ bool ArmDriver::await_free_wheel(double timeout) noexcept {
     return true;
 }
 
+void ArmDriver::note_target(double t) noexcept {
+    overdue_before_.store(latest_target_.load(std::memory_order_relaxed),
+                          std::memory_order_relaxed);
+    latest_target_.store(t, std::memory_order_relaxed);
+}
+
+void ArmDriver::post_advance(double t) noexcept {
+    note_target(t);
+    // Atomics only: the control thread looks for a new step every half millisecond.
+    step_target_.store(t);
+    steps_asked_.fetch_add(1);
+}
+
 bool ArmDriver::advance_to(double t, double timeout) noexcept {
     const auto deadline = deadline_in(timeout);
     if (!free_wheeling_.load())
         return false;
+    note_target(t);
     step_target_.store(t);
     const std::uint64_t asked = steps_asked_.fetch_add(1) + 1;
     sem_post(&step_asked_);
@@ -199,8 +221,13 @@ ArmMode ArmDriver::effective_mode() const noexcept {
                                         : static_cast<ArmMode>(requested_mode_.load());
 }
 
-bool ArmDriver::post_cue(const robot::Cue& cue) noexcept {
-    if (cues_.try_push(cue))
+bool ArmDriver::stepped_requested() const noexcept {
+    return free_wheel_requested_.load() ||
+           (host_clock_requested_.load() && effective_mode() == ArmMode::Simulation);
+}
+
+bool ArmDriver::post_cue(const robot::Cue& cue, double arrival) noexcept {
+    if (cues_.try_push({cue, arrival}))
         return true;
     cues_dropped_.fetch_add(1, std::memory_order_relaxed);
     return false;
@@ -228,6 +255,7 @@ ArmStatus ArmDriver::status() const noexcept {
     s.cycles = cycles_.load();
     s.targets_sent = targets_sent_.load();
     s.keys_dropped = keys_dropped_.load();
+    s.keys_late = keys_late_.load();
     return s;
 }
 
@@ -273,7 +301,8 @@ bool ArmDriver::take_address_requests() {
 
 bool ArmDriver::mode_changed(ArmMode mode, double rate) noexcept {
     if (quit_.load() || effective_mode() != mode || servo_changed() ||
-        free_wheel_requested_.load() != free_wheeling_.load())
+        free_wheel_requested_.load() != free_wheeling_.load() ||
+        stepped_requested() != stepping_.load())
         return true;
     return mode != ArmMode::Robot && requested_rate_.load() != rate;
 }
@@ -298,12 +327,35 @@ robot::ControllerSettings ArmDriver::networked_settings(double period) const {
     return c;
 }
 
+void ArmDriver::take_cue(robot::RobotController* controller, const PostedCue& cue,
+                         double t) noexcept {
+    if (controller != nullptr && controller->cue(cue.cue, t))
+        cues_taken_.fetch_add(1, std::memory_order_relaxed);
+    else
+        cues_dropped_.fetch_add(1, std::memory_order_relaxed);
+}
+
+const PostedCue* ArmDriver::next_cue() noexcept {
+    if (!held_cue_)
+        held_cue_ = cues_.try_pop();
+    return held_cue_ ? &*held_cue_ : nullptr;
+}
+
 void ArmDriver::drain_cues(robot::RobotController* controller, double t) noexcept {
-    while (const auto cue = cues_.try_pop()) {
-        if (controller != nullptr && controller->cue(*cue, t))
-            cues_taken_.fetch_add(1, std::memory_order_relaxed);
-        else
-            cues_dropped_.fetch_add(1, std::memory_order_relaxed);
+    while (const PostedCue* cue = next_cue()) {
+        take_cue(controller, *cue, t);
+        held_cue_.reset();
+    }
+}
+
+void ArmDriver::drain_arrived_cues(robot::RobotController* controller, double t) noexcept {
+    // The cues come in the order they arrived; a cue stamped −∞ (posted on the steady clock) is
+    // taken at once.
+    while (const PostedCue* cue = next_cue()) {
+        if (!(cue->arrival <= t + kStepTolerance))
+            return;
+        take_cue(controller, *cue, t);
+        held_cue_.reset();
     }
 }
 
@@ -318,7 +370,8 @@ void ArmDriver::wait(std::chrono::microseconds time) const noexcept {
 
 void ArmDriver::control_loop() {
     while (!quit_.load()) {
-        const bool stepped = free_wheel_requested_.load();
+        const bool blocking = free_wheel_requested_.load();
+        const bool stepped = stepped_requested();
         const ArmMode mode = effective_mode();
         const double rate = requested_rate_.load();
         mode_.store(static_cast<int>(mode));
@@ -332,7 +385,7 @@ void ArmDriver::control_loop() {
                           std::string("servo settings refused, keeping the last: ") + e.what());
             }
             if (mode == ArmMode::Simulation)
-                run_simulation(rate, stepped);
+                run_simulation(rate, stepped, blocking);
             else
                 run_networked(mode, rate);
         } catch (const std::exception& e) {
@@ -347,7 +400,7 @@ void ArmDriver::control_loop() {
     set_state(LinkState::Starting, "stopped");
 }
 
-void ArmDriver::run_simulation(double rate, bool stepped) {
+void ArmDriver::run_simulation(double rate, bool stepped, bool blocking) {
     const double period = 1.0 / rate;
     const robot::ControllerSettings control = control_settings(period);
     robot::Kinematics kinematics(model_);
@@ -363,7 +416,10 @@ void ArmDriver::run_simulation(double rate, bool stepped) {
 
     LinkState state = LinkState::Running;
     set_state(state, "simulating the arm at " + std::to_string(static_cast<int>(rate)) + " Hz" +
-                         (stepped ? ", free-wheeling" : ""));
+                         (blocking  ? ", free-wheeling"
+                          : stepped ? ", on the host's clock"
+                                    : ""));
+    robot::Joints target = start; // the last servo target
     // One control cycle at time t.
     const auto cycle = [&](double t) {
         const bool estop = estop_.load();
@@ -380,8 +436,12 @@ void ArmDriver::run_simulation(double rate, bool stepped) {
             state = LinkState::Running;
             set_state(state, "running again");
         }
-        drain_cues(state == LinkState::Running ? controller.get() : nullptr, t);
-        const robot::Joints& target = controller->cycle(t);
+        robot::RobotController* taking = state == LinkState::Running ? controller.get() : nullptr;
+        if (stepped)
+            drain_arrived_cues(taking, t);
+        else
+            drain_cues(taking, t);
+        target = controller->cycle(t);
         const double arm_time = arm.time();
         for (robot::KeyEvent e : arm.servo(target)) {
             e.time = t + (e.time - arm_time);
@@ -399,31 +459,64 @@ void ArmDriver::run_simulation(double rate, bool stepped) {
     };
 
     if (stepped) {
-        // The host's clock: cycles at t0 + k period, run when the host has stepped past them.
+        // The host's clock: cycles at origin + k period, each run once the host has posted a
+        // target beyond it (a cycle on a target runs with the next step, after the cues of the
+        // period that begins there). While the arm is at rest the grid is re-anchored on the
+        // next cue's arrival, so that its phase comes from the cues, not from when the clock
+        // started (live, the plugin runs periods before the take; offline, from frame 0):
+        // hovering, the arm holds one pose, and where in time its cycles sample that pose moves
+        // nothing.
+        const auto at_rest = [&] {
+            if (state != LinkState::Running || controller->planner().planned() > 0)
+                return false;
+            return (arm.joints() - target).cwiseAbs().maxCoeff() < kRestTolerance;
+        };
         const double t0 = now();
         stepped_now_.store(t0);
         steps_done_.store(steps_asked_.load());
-        free_wheeling_.store(true);
-        std::int64_t cycles = 0;
+        free_wheeling_.store(blocking);
+        stepping_.store(true);
+        double origin = t0;
+        std::int64_t next = 1; // the next cycle: origin + next period
         while (!mode_changed(ArmMode::Simulation, rate)) {
             take_address_requests();
             if (steps_done_.load() == steps_asked_.load()) {
-                // Woken by the host's next step; every 10 ms to see a change of mode.
-                wait_until(step_asked_, deadline_in(0.01));
+                // Woken by the host's next step (free-wheeling; every 10 ms to see a change of
+                // mode), or polling for it: the real-time side only stores atomics.
+                if (blocking)
+                    wait_until(step_asked_, deadline_in(0.01));
+                else
+                    wait(std::chrono::microseconds(500));
                 continue;
             }
             const std::uint64_t asked = steps_asked_.load();
             const double until = step_target_.load();
-            while (t0 + static_cast<double>(cycles + 1) * period <= until + 1e-9)
-                cycle(t0 + static_cast<double>(++cycles) * period);
-            stepped_now_.store(until);
+            for (;;) {
+                double t = origin + static_cast<double>(next) * period;
+                if (at_rest()) {
+                    const PostedCue* cue = next_cue();
+                    if (cue != nullptr && std::isfinite(cue->arrival) &&
+                        cue->arrival <= t + kStepTolerance) {
+                        origin = cue->arrival;
+                        next = 0;
+                        t = origin;
+                    }
+                }
+                if (!(t < until - kStepTolerance))
+                    break;
+                ++next;
+                cycle(t);
+            }
+            stepped_now_.store(std::max(stepped_now_.load(), until));
             steps_done_.store(asked);
-            sem_post(&step_done_);
+            if (blocking)
+                sem_post(&step_done_);
         }
         // Back on the steady clock, from where the stepped one had got to.
         steady_offset_.store(stepped_now_.load() -
                              std::chrono::duration<double>(Clock::now() - epoch_).count());
         free_wheeling_.store(false);
+        stepping_.store(false);
         return;
     }
     const auto step =

@@ -16,8 +16,10 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <thread>
@@ -77,6 +79,15 @@ struct ArmStatus {
     std::uint64_t cycles = 0;             ///< control cycles run while Running
     std::uint64_t targets_sent = 0;       ///< servo targets sent to a controller
     std::uint64_t keys_dropped = 0;       ///< key events lost because the consumer was late
+    /// Key events popped after the period they were due in, on the host's clock: the control
+    /// thread computed them too late for it (a loaded machine), and they went out a period late.
+    std::uint64_t keys_late = 0;
+};
+
+/// A cue on its way to the control thread, with the time it arrived (now()'s clock; −∞: at once).
+struct PostedCue {
+    robot::Cue cue;
+    double arrival = 0.0;
 };
 
 /// Drives the arm from its own control thread, in one of three modes: the built-in simulated arm
@@ -86,9 +97,18 @@ struct ArmStatus {
 /// emergency stop stops the arm at once (stopj on a controller, the limiter's stop in
 /// simulation), a protective stop waits for a reset.
 ///
-/// The real-time side — post_cue(), pop_key(), the requests and status() — never allocates,
-/// locks or blocks: one producer thread for cues and requests, one consumer for keys. Times are
-/// the driver's clock, now(): s since the driver was made, on the steady clock.
+/// The real-time side — post_cue(), pop_key(), post_advance(), the requests and status() — never
+/// allocates, locks or blocks: one producer thread for cues and requests, one consumer for keys.
+/// Times are the driver's clock, now(): s since the driver was made, on the steady clock, or on
+/// a clock the host steps (the host's clock: request_host_clock(), request_free_wheel()).
+///
+/// On the host's clock the simulation's control cycles fall on a grid of periods that starts
+/// where the clock started and is re-anchored, whenever the arm is at rest (no stroke planned,
+/// the simulated joints within 1e-6 rad of their target), on the arrival of the next cue: the
+/// cycle that takes it runs at its arrival. The cycles' phase, and so every key, then follows
+/// from the cues alone, whenever and however often the host started the clock (docs/
+/// robot-motion.md, "The clock, live and offline"). A cue is taken at the first cycle at or
+/// after its arrival; a cycle at t runs once the host has posted a target beyond t.
 class ArmDriver {
 public:
     /// Measures the stroke lead of each rate once, here. Throws std::invalid_argument for unusable
@@ -109,22 +129,41 @@ public:
 
     // The real-time side.
     double now() const noexcept;
-    /// A cue to plan: false when the ring is full.
-    bool post_cue(const robot::Cue& cue) noexcept;
+    /// A cue to plan: false when the ring is full. On the host's clock it is taken at the first
+    /// control cycle at or after `arrival` (now()'s clock); on the steady clock, at the next.
+    bool post_cue(const robot::Cue& cue,
+                  double arrival = -std::numeric_limits<double>::infinity()) noexcept;
     /// The oldest key event the hand caused (time in now()'s clock); false when there is none.
+    /// On the host's clock the consumer pops each period's keys before it posts the period's
+    /// end (post_advance, advance_to): a key whose time is before the end of the period before
+    /// last came too late for its period, and is counted (ArmStatus::keys_late).
     bool pop_key(robot::KeyEvent& event) noexcept {
         const auto next = keys_.try_pop();
-        if (next)
-            event = *next;
-        return next.has_value();
+        if (!next)
+            return false;
+        event = *next;
+        if (event.time < overdue_before_.load(std::memory_order_relaxed) - 1e-9)
+            keys_late_.fetch_add(1, std::memory_order_relaxed);
+        return true;
     }
+    /// The host's clock, live: in simulation, the control cycles run when the host's periods
+    /// ask for them (post_advance) rather than on the steady clock, so that they fall where
+    /// they fall offline. Only the simulation: a real or emulated controller keeps real time.
+    /// The simulation restarts at each switch, at now().
+    void request_host_clock(bool on) noexcept { host_clock_requested_.store(on); }
+    /// Whether the simulation runs on a clock the host steps now (its clock, or free-wheeling).
+    bool host_clocked() const noexcept { return stepping_.load(); }
+    /// The host's clock, live: asks the control thread to run the cycles up to time `t` (now()'s
+    /// clock; the end of the host's period), and returns at once. The thread runs them as soon
+    /// as it can, up to the latest `t` posted, never past it. Ignored until host_clocked().
+    void post_advance(double t) noexcept;
     /// Free-wheeling: a host running faster than real time (an offline render, JACK's
     /// freewheel) asks for it. The arm is then always the simulation, whatever the mode asked
     /// (no real arm follows a clock that is not real time), on a clock the host steps
     /// (advance_to) rather than the steady clock, so that it runs as fast as it computes and
     /// comes out the same every time. The simulation restarts at each switch, at now().
     void request_free_wheel(bool on) noexcept { free_wheel_requested_.store(on); }
-    /// Whether the simulation runs on the stepped clock now.
+    /// Whether the simulation runs free-wheeling now (on the stepped clock, the host waiting).
     bool free_wheeling() const noexcept { return free_wheeling_.load(); }
     /// Waits (at most `timeout` s) for the switch to free-wheeling asked for; now() is then the
     /// stepped clock's start. False when it did not come (none asked, the driver stopped).
@@ -161,8 +200,13 @@ private:
     friend class NetworkedArm;
 
     void control_loop();
-    /// `stepped`: on the clock advance_to() steps (free-wheeling).
-    void run_simulation(double rate, bool stepped);
+    /// `stepped`: on the clock the host steps (post_advance, advance_to); `blocking`: the host
+    /// waits for each step (free-wheeling).
+    void run_simulation(double rate, bool stepped, bool blocking);
+    /// Whether the simulation is to run on the host's clock (free-wheeling or asked for).
+    bool stepped_requested() const noexcept;
+    /// Marks `t` as the end of the host's latest period (for the late keys' count).
+    void note_target(double t) noexcept;
     /// Steps a NetworkedArm (networked_arm.hpp) until the mode, or the robot's address, changes.
     void run_networked(ArmMode mode, double rate);
     /// The mode the control loop runs: the simulation while free-wheeling, else the one asked.
@@ -182,6 +226,12 @@ private:
     robot::ControllerSettings networked_settings(double period) const;
     /// Hands the cues waiting to `controller` at time `t`, or counts them dropped when null.
     void drain_cues(robot::RobotController* controller, double t) noexcept;
+    /// drain_cues() of the cues that have arrived by `t` (the host's clock).
+    void drain_arrived_cues(robot::RobotController* controller, double t) noexcept;
+    /// The next cue waiting (held by the control thread once looked at), or null.
+    const PostedCue* next_cue() noexcept;
+    /// Hands `cue` to `controller` at `t`, or counts it dropped.
+    void take_cue(robot::RobotController* controller, const PostedCue& cue, double t) noexcept;
     void push_key(const robot::KeyEvent& event) noexcept;
     void wait(std::chrono::microseconds time) const noexcept;
 
@@ -193,7 +243,8 @@ private:
     /// s added to the steady clock's time since epoch_: where free-wheeling left the clock.
     std::atomic<double> steady_offset_{0.0};
 
-    rt::SpscRing<robot::Cue> cues_;
+    rt::SpscRing<PostedCue> cues_;
+    std::optional<PostedCue> held_cue_; ///< popped by the control thread, not yet due
     rt::SpscRing<robot::KeyEvent> keys_;
     rt::SpscRing<AddressRequest> addresses_;
     std::atomic<bool> estop_{false};
@@ -213,17 +264,23 @@ private:
     std::atomic<double> period_{0.0};
     std::atomic<double> controller_offset_{0.0};
     std::atomic<std::uint64_t> connections_{0}, failed_connections_{0}, cues_taken_{0},
-        cues_dropped_{0}, cycles_{0}, targets_sent_{0}, keys_dropped_{0};
+        cues_dropped_{0}, cycles_{0}, targets_sent_{0}, keys_dropped_{0}, keys_late_{0};
 
     mutable std::mutex mutex_; // guards message_, address_, on_change_
     std::string message_;
     ControllerAddress address_;
     std::function<void(LinkState, std::string_view)> on_change_;
 
-    // Free-wheeling: the host asks (free_wheel_requested_); the control thread switches
-    // (free_wheeling_) and runs the cycles up to each target the host posts, by number.
+    // The host's clock: the host asks (free_wheel_requested_, host_clock_requested_); the
+    // control thread switches (stepping_, and free_wheeling_ when the host waits) and runs the
+    // cycles up to each target the host posts, by number.
     std::atomic<bool> free_wheel_requested_{false};
+    std::atomic<bool> host_clock_requested_{false};
+    std::atomic<bool> stepping_{false};
     std::atomic<bool> free_wheeling_{false};
+    /// The ends of the host's last two periods, as it posted them (the producer's; −∞ before).
+    std::atomic<double> latest_target_{-std::numeric_limits<double>::infinity()};
+    std::atomic<double> overdue_before_{-std::numeric_limits<double>::infinity()};
     std::atomic<double> stepped_now_{0.0};
     std::atomic<double> step_target_{0.0};
     std::atomic<std::uint64_t> steps_asked_{0}, steps_done_{0};

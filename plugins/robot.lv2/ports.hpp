@@ -27,6 +27,7 @@ enum PortIndex : std::uint32_t {
     port_gain,          ///< control in: servoj's gain
     port_free_wheeling, ///< control in (lv2:freeWheeling): 1 while the host runs faster than real
                         ///< time
+    port_late_keys,     ///< control out: keys the arm's thread computed too late for their period
     port_count
 };
 

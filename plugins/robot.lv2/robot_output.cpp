@@ -77,6 +77,9 @@ void RobotOutput::recalibrate(const duet::robot::KeyboardCalibration& calibratio
     auto_reconnect_ = -1.0f;
     lookahead_ = -1.0f;
     gain_ = -1.0f;
+    // ... and the clock, the host's or free-wheeling, is asked of it again.
+    free_wheeling_ = false;
+    clock_ = Clock::unset;
     start_driver();
     driver_->request_address(pending_address_);
     lv2_log_note(&logger_, "Duet Robot: a new keyboard calibration: the arm restarted with it\n");
@@ -148,17 +151,38 @@ void RobotOutput::run(std::uint32_t frames) noexcept {
         driver_->request_free_wheel(free_wheeling);
         if (free_wheeling)
             driver_->await_free_wheel(); // now() is then the stepped clock
+        clock_ = Clock::unset;
     }
-    const double period_start = driver_->now();
     apply_controls();
+    // Live in simulation the arm keeps the host's clock too, stepped without waiting: its cycles
+    // then fall where they fall offline. A real arm, or the emulator's, keeps real time.
+    const Clock clock = free_wheeling_               ? Clock::free_wheeling
+                        : mode_ == modes::simulation ? Clock::host
+                                                     : Clock::steady;
+    if (clock != clock_) {
+        driver_->request_host_clock(clock == Clock::host);
+        clock_ = clock;
+        // The host's clock starts where the driver's is: the frames run from here on.
+        clock_origin_ = driver_->now();
+        frames_run_ = 0;
+    }
+    // On the steady clock the driver's (once it has left the host's: until then the frames'),
+    // else the frames run divided by the rate.
+    const bool counting = clock_ != Clock::steady || driver_->host_clocked();
+    const double period_start =
+        counting ? clock_origin_ + static_cast<double>(frames_run_) / sample_rate_ : driver_->now();
     key_latency_ =
         mode_ == modes::robot && !free_wheeling_ ? 0.0 : static_cast<double>(frames) / sample_rate_;
     read_cues(frames, period_start);
     write_keys(frames, period_start);
     write_outputs();
     last_period_start_ = period_start;
-    if (free_wheeling_)
-        driver_->advance_to(period_start + static_cast<double>(frames) / sample_rate_);
+    frames_run_ += frames;
+    const double period_end = clock_origin_ + static_cast<double>(frames_run_) / sample_rate_;
+    if (clock_ == Clock::free_wheeling)
+        driver_->advance_to(period_end);
+    else if (clock_ == Clock::host)
+        driver_->post_advance(period_end);
 }
 
 void RobotOutput::read_cues(std::uint32_t frames, double period_start) noexcept {
@@ -215,7 +239,7 @@ void RobotOutput::cue(const CueGroup& group, double period_start, double lead) n
     const double strike = arrival + lead - key_latency_;
     if (strike - arrival < driver_->status().required_lead)
         ++late_;
-    driver_->post_cue({*group.chord, strike});
+    driver_->post_cue({*group.chord, strike}, arrival);
 }
 
 void RobotOutput::patch(const LV2_Atom_Object& object) noexcept {
@@ -272,8 +296,12 @@ void RobotOutput::write_keys(std::uint32_t frames, double period_start) noexcept
     const std::array<duet::robot::KeyEvent, 32> waiting = held_keys_;
     const std::size_t waiting_count = held_count_;
     held_count_ = 0;
+    // A key whose frame rounds to this period's first or later belongs to it (not to the last
+    // frame of the one before).
+    const long last_length = std::lround((period_start - previous) * sample_rate_);
     const auto take = [&](const duet::robot::KeyEvent& key) {
-        if ((held_count_ > 0 || key.time >= period_start) && held_count_ < held_keys_.size())
+        const bool this_period = std::lround((key.time - previous) * sample_rate_) >= last_length;
+        if ((held_count_ > 0 || this_period) && held_count_ < held_keys_.size())
             held_keys_[held_count_++] = key;
         else
             emit(key);
@@ -301,6 +329,7 @@ void RobotOutput::write_outputs() noexcept {
     set_output(port_cues, static_cast<float>(s.cues));
     set_output(port_cues_dropped, static_cast<float>(s.cues_dropped + unplayable_));
     set_output(port_late_cues, static_cast<float>(late_));
+    set_output(port_late_keys, static_cast<float>(s.keys_late));
     set_output(port_connections, static_cast<float>(s.connections));
 }
 

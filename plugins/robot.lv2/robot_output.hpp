@@ -26,6 +26,13 @@ namespace duet::plugins::robot {
 /// emulator in process, or a UR controller over RTDE — and the notes the simulated or emulated
 /// hand strikes come back on `keys_out`.
 ///
+/// Clocks: in simulation the driver's time is the host's, the frames run divided by the rate;
+/// each run() posts the end of its period to the driver, which runs the arm's control cycles up
+/// to it on its own thread (post_advance, without waiting; free-wheeling, advance_to, waiting),
+/// so that live and offline the cycles fall alike. A key that thread computed too late for its
+/// period goes out in the next, at the period's first frame, and is counted (late_keys). A real
+/// or emulated controller keeps real time: the driver's steady clock.
+///
 /// Times: a cue at frame f of a period that run() began at driver time t sounds at
 /// t + f / rate + the cue's lead: the one the cue stream carries (the accompanist stamps each
 /// chord with its lead, midi::cue_lead), or the cue_lead control for a stream without one; a key
@@ -94,6 +101,13 @@ private:
     std::array<duet::robot::KeyEvent, 32> held_keys_{};
     std::size_t held_count_ = 0;
     bool free_wheeling_ = false; ///< the host runs faster than real time (lv2:freeWheeling)
+    /// Whose clock the periods are timed on: the driver's steady clock (a real or emulated
+    /// controller keeps real time), or the host's, the frames run (the simulation, stepped by
+    /// each period without waiting, or free-wheeling, waiting for it).
+    enum class Clock { unset, steady, host, free_wheeling };
+    Clock clock_ = Clock::unset;
+    double clock_origin_ = 0.0;    ///< driver time of the host's clock's frame 0
+    std::uint64_t frames_run_ = 0; ///< frames run since clock_origin_
     MidiOutput keys_out_;
 
     float mode_ = -1.0f, rate_ = 0.0f, estop_ = -1.0f, auto_reconnect_ = -1.0f;

@@ -56,6 +56,7 @@ inline constexpr const char* connections = "connections";
 inline constexpr const char* lookahead = "lookahead";
 inline constexpr const char* gain = "gain";
 inline constexpr const char* free_wheeling = "free_wheeling";
+inline constexpr const char* late_keys = "late_keys";
 } // namespace symbols
 
 /// Values of the `mode` control (arm::ArmMode).
