@@ -43,6 +43,7 @@ ArmLinkState derive_arm_link(const ArmView& view) {
             s.lead = midi::cue_lead::milliseconds(required) / 1000.0;
         }
         s.late_cues = arm->control(rob::symbols::late_cues);
+        s.late_keys = arm->control(rob::symbols::late_keys);
     }
     if (!s.arm_active) {
         s.partner = PartnerSource::chords;
@@ -143,6 +144,9 @@ std::string ArmLink::describe() const {
     line += lead;
     if (state_.late_cues > 0.0f)
         line += "; " + std::to_string(static_cast<long>(state_.late_cues)) + " cues came late";
+    if (state_.late_keys > 0.0f)
+        line += "; " + std::to_string(static_cast<long>(state_.late_keys)) +
+                " keys went out a period late";
     return line;
 }
 

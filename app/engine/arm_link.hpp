@@ -36,6 +36,7 @@ struct ArmLinkState {
     std::string partner_port; ///< the port heard and measured ("client:port"); empty for none
     std::string synth_port;   ///< what the synth sounds: partner_port, or none for a real piano
     float late_cues = 0;      ///< cues the arm got with less than the lead it needs
+    float late_keys = 0;      ///< keys the simulated arm computed too late for their period
 
     friend bool operator==(const ArmLinkState&, const ArmLinkState&) = default;
 };
@@ -61,7 +62,8 @@ ArmLinkState derive_arm_link(const ArmView& view);
 ///   settings, the controller's rate or the mode change it; otherwise lead 0 at the bar line.
 ///   The accompanist stamps each cue with that lead (midi::cue_lead) and the robot strikes by the
 ///   stamp, so the two can never disagree, in this host or any other. A lead still too short (the
-///   moment the arm asks for more) is counted by the robot (late_cues) and shown.
+///   moment the arm asks for more) is counted by the robot (late_cues) and shown, as are the
+///   keys its simulation computed too late for their audio period (late_keys: a loaded machine).
 /// - **The partner.** With no active arm the synth sounds chords_out and the meter measures it.
 ///   With the arm in simulation or emulator mode the synth sounds the arm's keys_out instead and
 ///   the meter measures those: chords_out goes to neither. In robot mode the real piano sounds:

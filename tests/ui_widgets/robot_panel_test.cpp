@@ -111,6 +111,18 @@ TEST_F(RobotPanelTest, ShowsTheLateCues) {
     EXPECT_TRUE(panel.late_cues_label()->styleSheet().contains("color"));
 }
 
+// Keys the simulated arm computed too late for their period are shown, in red once there is one.
+TEST_F(RobotPanelTest, ShowsTheLateKeys) {
+    robot.write(robot_plugin::symbols::late_keys, 0.0f);
+    panel.refresh();
+    EXPECT_EQ(panel.late_keys_label()->text(), "0");
+    EXPECT_TRUE(panel.late_keys_label()->styleSheet().isEmpty());
+    robot.write(robot_plugin::symbols::late_keys, 2.0f);
+    panel.refresh();
+    EXPECT_EQ(panel.late_keys_label()->text(), "2");
+    EXPECT_TRUE(panel.late_keys_label()->styleSheet().contains("color"));
+}
+
 // The host offers the MIDI outputs a real piano may be on; the one the session names stays
 // offered when it is absent, and a choice is reported.
 TEST_F(RobotPanelTest, OffersThePianosMidiOutput) {

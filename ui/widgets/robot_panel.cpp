@@ -27,6 +27,7 @@ constexpr const char* kReset = plugins::robot::symbols::reset;
 constexpr const char* kStatus = plugins::robot::symbols::status;
 constexpr const char* kLead = plugins::robot::symbols::lead;
 constexpr const char* kLateCues = plugins::robot::symbols::late_cues;
+constexpr const char* kLateKeys = plugins::robot::symbols::late_keys;
 constexpr std::array<const char*, robot::kJointCount> kJoints = {"joint_1", "joint_2", "joint_3",
                                                                  "joint_4", "joint_5", "joint_6"};
 /// Names of the status values 0 … 7, when the port has no scale points.
@@ -85,6 +86,10 @@ RobotPanel::RobotPanel(const robot::RobotModel& model, QWidget* parent) : QWidge
     late_->setObjectName(QStringLiteral("late_cues"));
     late_->setToolTip(tr("Cues that came with less than the required lead: their strokes "
                          "sounded late"));
+    late_keys_ = new QLabel(this);
+    late_keys_->setObjectName(QStringLiteral("late_keys"));
+    late_keys_->setToolTip(tr("Keys the simulated arm computed too late for their audio period "
+                              "(a loaded machine): each sounded a period late"));
     piano_ = new QComboBox(this);
     piano_->setObjectName(QStringLiteral("piano_port"));
     piano_->setToolTip(tr("In robot mode the real piano sounds: its MIDI output is what the meter "
@@ -96,6 +101,7 @@ RobotPanel::RobotPanel(const robot::RobotModel& model, QWidget* parent) : QWidge
     readings->addRow(tr("Status"), status_);
     readings->addRow(tr("Required lead"), lead_);
     readings->addRow(tr("Late cues"), late_);
+    readings->addRow(tr("Late keys"), late_keys_);
     readings->addRow(tr("Piano MIDI out"), piano_);
     column->addLayout(readings);
 
@@ -137,6 +143,7 @@ void RobotPanel::set_surface(ControlSurface* robot) {
     status_port_ = port(kStatus);
     lead_port_ = port(kLead);
     late_port_ = port(kLateCues);
+    late_keys_port_ = port(kLateKeys);
     for (std::size_t j = 0; j < joint_ports_.size(); ++j)
         joint_ports_[j] = port(kJoints[j]);
     reset_pending_ = false;
@@ -186,6 +193,7 @@ void RobotPanel::refresh() {
         status_->setStyleSheet(QString());
         lead_->setText(QStringLiteral("–"));
         late_->setText(QStringLiteral("–"));
+        late_keys_->setText(QStringLiteral("–"));
         for (QLabel* label : joints_)
             label->setText(QStringLiteral("–"));
         return;
@@ -215,14 +223,19 @@ void RobotPanel::refresh() {
     }
     lead_->setText(lead_port_ ? tr("%1 s").arg(double(surface_->control(*lead_port_)), 0, 'f', 3)
                               : QStringLiteral("–"));
-    if (late_port_) {
-        const float late = surface_->control(*late_port_);
-        late_->setText(QString::number(double(late), 'f', 0));
-        late_->setStyleSheet(late > 0.0f ? QStringLiteral("color: #c0392b; font-weight: bold;")
-                                         : QString());
-    } else {
-        late_->setText(QStringLiteral("–"));
-    }
+    // A count, red once anything was late.
+    const auto show_count = [this](QLabel* label, const Port& port) {
+        if (!port) {
+            label->setText(QStringLiteral("–"));
+            return;
+        }
+        const float count = surface_->control(*port);
+        label->setText(QString::number(double(count), 'f', 0));
+        label->setStyleSheet(count > 0.0f ? QStringLiteral("color: #c0392b; font-weight: bold;")
+                                          : QString());
+    };
+    show_count(late_, late_port_);
+    show_count(late_keys_, late_keys_port_);
 
     robot::Joints q = robot::Joints::Zero();
     for (std::size_t j = 0; j < joint_ports_.size(); ++j) {

@@ -26,13 +26,14 @@ class EmergencyStopButton;
 /// it from anywhere in the application), the mode selector (simulation / emulator / robot) and a
 /// Reset button (pulses the `reset` trigger: clears a fault or a protective stop, retries a lost
 /// connection) and Keyboard… (asks for the calibration editor), the arm's status and the lead it
-/// requires, the cues that came too late for it (red when any did), the real piano's MIDI output
-/// (robot mode: the partner the meter measures; the host offers the ports), the six joint
-/// angles, and the arm drawn from them from the side and from above (ArmView).
+/// requires, the cues that came too late for it and the keys its simulation computed too late
+/// for their period (each red when any did), the real piano's MIDI output (robot mode: the
+/// partner the meter measures; the host offers the ports), the six joint angles, and the arm
+/// drawn from them from the side and from above (ArmView).
 ///
 /// Fed from the robot plugin's controls by refresh() (the window's ~30 Hz timer): symbols mode,
-/// emergency_stop, reset (inputs), status, lead, late_cues, joint_1 … joint_6 (outputs). A port the
-/// surface lacks shows "–" and its widget is disabled.
+/// emergency_stop, reset (inputs), status, lead, late_cues, late_keys, joint_1 … joint_6
+/// (outputs). A port the surface lacks shows "–" and its widget is disabled.
 class RobotPanel : public QWidget {
     Q_OBJECT
 public:
@@ -54,6 +55,7 @@ public:
     QLabel* status_label() const { return status_; }
     QLabel* lead_label() const { return lead_; }
     QLabel* late_cues_label() const { return late_; }
+    QLabel* late_keys_label() const { return late_keys_; }
     /// The MIDI outputs offered as the real piano's (robot mode: what the meter measures), and
     /// the one the session names (shown even when absent).
     void set_piano_ports(const QStringList& ports, const QString& current);
@@ -76,7 +78,7 @@ private:
     void pulse_reset();
 
     ControlSurface* surface_ = nullptr;
-    Port mode_port_, reset_port_, status_port_, lead_port_, late_port_;
+    Port mode_port_, reset_port_, status_port_, lead_port_, late_port_, late_keys_port_;
     std::array<Port, robot::kJointCount> joint_ports_{};
     bool reset_pending_ = false;
     std::optional<float> shown_status_;
@@ -88,6 +90,7 @@ private:
     QLabel* status_ = nullptr;
     QLabel* lead_ = nullptr;
     QLabel* late_ = nullptr;
+    QLabel* late_keys_ = nullptr;
     QComboBox* piano_ = nullptr;
     std::array<QLabel*, robot::kJointCount> joints_{};
     ArmView* arm_ = nullptr;
