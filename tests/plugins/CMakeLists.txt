@@ -60,8 +60,9 @@ add_dependencies(duet_test_plugins_accompanist duet_lv2_accompanist)
 gtest_discover_tests(duet_test_plugins_accompanist DISCOVERY_TIMEOUT 30
                      PROPERTIES LABELS "plugins" ENVIRONMENT "LV2_PATH=${DUET_LV2_BUILD_DIR}")
 
-# The robot in the test host, in real time (its control thread keeps the wall clock): the simulated
-# arm, the emulator in process, and an emulated controller on loopback that the test kills.
+# The robot in the test host, in real time (a controller keeps the wall clock; the simulated arm the
+# host's): the simulated arm, the emulator in process, and an emulated controller on loopback that
+# the test kills.
 add_executable(duet_test_plugins_robot robot_lilv_test.cpp)
 target_include_directories(duet_test_plugins_robot PRIVATE "${PROJECT_SOURCE_DIR}/plugins/robot.lv2")
 target_link_libraries(duet_test_plugins_robot PRIVATE duet_test_lv2_host duet_core

@@ -1,6 +1,7 @@
 // The Duet Robot in the product's LV2 host (host::Instance through Lv2TestHost, the bundle from
-// the build tree), run in real time: its control thread keeps the steady clock, so the host paces
-// its periods to it. Cues go in as MIDI, the simulated or emulated hand's keys come out as MIDI,
+// the build tree), run in real time: the emulated and the real controller keep the steady clock,
+// so the host paces its periods to it (the simulated arm keeps the host's clock, stepped by each
+// period). Cues go in as MIDI, the simulated or emulated hand's keys come out as MIDI,
 // and the arm is driven in all three modes — the last through the real RTDE client against an
 // emulated controller on loopback that the test kills and brings back.
 #include "../core/arm/loopback_controller.hpp"
@@ -51,10 +52,12 @@ Lv2TestHost::Options options() {
     return o;
 }
 
-/// Runs the host in real time: each period when the wall clock reaches it.
+/// Runs the host in real time: each period when the wall clock reaches it (`slowdown` times
+/// slower than real time: 2, half speed).
 class RealTimeHost {
 public:
-    RealTimeHost() : host(robot_plugin::uris::plugin, options()) {}
+    explicit RealTimeHost(double slowdown = 1.0)
+        : host(robot_plugin::uris::plugin, options()), slowdown_(slowdown) {}
 
     /// Runs periods until `done` or `seconds` of the host's clock have passed; whether it held.
     bool run_until(const std::function<bool()>& done, double seconds = 30.0) {
@@ -70,8 +73,9 @@ public:
         run_until([] { return false; }, seconds);
     }
     void run(std::uint32_t frames) {
-        const auto due = start_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                      std::chrono::duration<double>(host.clock() / rate));
+        const auto due =
+            start_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                         std::chrono::duration<double>(host.clock() / rate * slowdown_));
         std::this_thread::sleep_until(due);
         host.run(frames);
         keys_.push_back({});
@@ -156,6 +160,7 @@ public:
     Lv2TestHost host;
 
 private:
+    double slowdown_ = 1.0;
     std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
     std::vector<std::vector<Key>> keys_;
 };
@@ -205,6 +210,28 @@ TEST(RobotPlugin, TheSimulatedArmStrikesEachCuedChordOnKeysOut) {
             ((k.bytes[0] & 0xF0) == 0x90 ? on : off) += 1;
         return on == 3 && off == 3;
     }));
+    EXPECT_EQ(rt.host.allocations(), 0u);
+}
+
+// In simulation the arm keeps the host's clock, not the wall clock: each period steps it. A host
+// at half speed still hears each key when its cue said, in the host's frames, and none late.
+TEST(RobotPlugin, TheSimulatedArmKeepsTheHostsClock) {
+    RealTimeHost rt(2.0);
+    ASSERT_TRUE(rt.status_is(statuses::running));
+    const float lead = rt.out(symbols::lead);
+    rt.host.control(symbols::cue_lead) = lead + 0.2f;
+    const std::uint64_t cued = rt.cue({65, 69, 72}); // F A C
+    ASSERT_TRUE(rt.run_until([&] { return rt.pitch_classes_struck().size() == 3; }))
+        << rt.counters();
+    const auto keys = rt.keys();
+    const auto first = std::find_if(keys.begin(), keys.end(),
+                                    [](const auto& k) { return (k.bytes[0] & 0xF0) == 0x90; });
+    ASSERT_NE(first, keys.end());
+    // The planner aims the stroke at the cue's time; the simulated hand's contact is within a
+    // fraction of a millisecond of it (the wall clock, at half speed, would halve the frames).
+    EXPECT_NEAR((static_cast<double>(first->frame) - static_cast<double>(cued)) / rate, lead + 0.2,
+                0.002);
+    EXPECT_EQ(rt.out(symbols::late_keys), 0.0f);
     EXPECT_EQ(rt.host.allocations(), 0u);
 }
 
