@@ -194,9 +194,13 @@ void ArmDriver::note_target(double t) noexcept {
 
 void ArmDriver::post_advance(double t) noexcept {
     note_target(t);
-    // Atomics only: the control thread looks for a new step every half millisecond.
     step_target_.store(t);
     steps_asked_.fetch_add(1);
+    // Wakes the control thread without waiting for it (sem_post neither blocks nor allocates;
+    // jalv wakes its worker from the audio thread the same way). Not stepping yet, the thread
+    // sees the step within its 10 ms round.
+    if (stepping_.load())
+        sem_post(&step_asked_);
 }
 
 bool ArmDriver::advance_to(double t, double timeout) noexcept {
@@ -481,12 +485,8 @@ void ArmDriver::run_simulation(double rate, bool stepped, bool blocking) {
         while (!mode_changed(ArmMode::Simulation, rate)) {
             take_address_requests();
             if (steps_done_.load() == steps_asked_.load()) {
-                // Woken by the host's next step (free-wheeling; every 10 ms to see a change of
-                // mode), or polling for it: the real-time side only stores atomics.
-                if (blocking)
-                    wait_until(step_asked_, deadline_in(0.01));
-                else
-                    wait(std::chrono::microseconds(500));
+                // Woken by the host's next step, or every 10 ms to see a change of mode.
+                wait_until(step_asked_, deadline_in(0.01));
                 continue;
             }
             const std::uint64_t asked = steps_asked_.load();
