@@ -9,6 +9,7 @@ duet_add_lv2_bundle(
         state.cpp
         ../common/midi_input.cpp
         ../common/midi_output.cpp
+        ../common/host_clock.cpp
     TTL
         manifest.ttl.in
         robot.ttl)

@@ -44,7 +44,7 @@ RobotOutput::RobotOutput(double sample_rate, const std::filesystem::path& bundle
       patch_property_(map_uri(map, LV2_PATCH__property)),
       patch_value_(map_uri(map, LV2_PATCH__value)), address_urids_(map),
       keyboard_(map_uri(map, uris::keyboard)), driver_(make_driver(urdf_, calibration_)),
-      keys_out_(map) {
+      host_clock_(map), keys_out_(map) {
     lv2_log_logger_init(&logger_, const_cast<LV2_URID_Map*>(&map), log);
     arm::AddressRequest::from(driver_->address(), pending_address_);
     start_driver();
@@ -165,7 +165,14 @@ void RobotOutput::run(std::uint32_t frames) noexcept {
         // The host's clock starts where the driver's is: the frames run from here on.
         clock_origin_ = driver_->now();
         frames_run_ = 0;
+        host_clock_.reset();
     }
+    // Cycles the host ran without this plugin (skipped) passed on its clock, and on the arm's.
+    if (clock_ != Clock::steady)
+        frames_run_ += static_cast<std::uint64_t>(std::max<std::int64_t>(
+            host_clock_.skipped(static_cast<const LV2_Atom_Sequence*>(ports_[port_cue_in]),
+                                static_cast<std::int64_t>(frames_run_)),
+            0));
     // On the steady clock the driver's (once it has left the host's: until then the frames'),
     // else the frames run divided by the rate.
     const bool counting = clock_ != Clock::steady || driver_->host_clocked();

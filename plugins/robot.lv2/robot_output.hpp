@@ -1,6 +1,7 @@
 #pragma once
 
 #include "arm/arm_driver.hpp"
+#include "common/host_clock.hpp"
 #include "common/midi_output.hpp"
 #include "cue_chords.hpp"
 #include "midi/cue_lead.hpp"
@@ -107,7 +108,10 @@ private:
     enum class Clock { unset, steady, host, free_wheeling };
     Clock clock_ = Clock::unset;
     double clock_origin_ = 0.0;    ///< driver time of the host's clock's frame 0
-    std::uint64_t frames_run_ = 0; ///< frames run since clock_origin_
+    std::uint64_t frames_run_ = 0; ///< frames run since clock_origin_, and frames skipped
+    /// The host's own clock, from the time:Position it writes on cue_in: cycles it skipped (an
+    /// xrun) move the count on, so that the arm keeps the clock the other clients' notes are in.
+    HostClock host_clock_;
     MidiOutput keys_out_;
 
     float mode_ = -1.0f, rate_ = 0.0f, estop_ = -1.0f, auto_reconnect_ = -1.0f;

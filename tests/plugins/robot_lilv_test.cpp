@@ -235,6 +235,30 @@ TEST(RobotPlugin, TheSimulatedArmKeepsTheHostsClock) {
     EXPECT_EQ(rt.host.allocations(), 0u);
 }
 
+// Cycles the host skipped (an xrun: the plugin was not run for them) passed on the host's clock;
+// the host says so with time:Position, and the arm's clock moves on with it. A key still sounds
+// when its cue said in the host's frames, not as many frames later as were skipped.
+TEST(RobotPlugin, ASkippedCycleMovesTheSimulatedArmsClockOnWithTheHosts) {
+    RealTimeHost rt;
+    ASSERT_TRUE(rt.status_is(statuses::running));
+    const float lead = rt.out(symbols::lead);
+    rt.host.control(symbols::cue_lead) = lead + 0.2f;
+    const std::uint64_t cued = rt.cue({65, 69, 72}); // F A C
+    rt.run(period);
+    rt.run(period);           // the cue is in
+    rt.host.skip(8 * period); // 43 ms the plugin never ran, the hand on its way
+    ASSERT_TRUE(rt.run_until([&] { return rt.pitch_classes_struck().size() == 3; }))
+        << rt.counters();
+    const auto keys = rt.keys();
+    const auto first = std::find_if(keys.begin(), keys.end(),
+                                    [](const auto& k) { return (k.bytes[0] & 0xF0) == 0x90; });
+    ASSERT_NE(first, keys.end());
+    // Counting only the frames it ran, the arm would strike 8 periods (43 ms) late.
+    EXPECT_NEAR((static_cast<double>(first->frame) - static_cast<double>(cued)) / rate, lead + 0.2,
+                0.002);
+    EXPECT_EQ(rt.host.allocations(), 0u);
+}
+
 // The accompanist's cues carry their lead: the arm strikes that long after the cue, whatever its
 // own cue_lead control says (that is for streams without one), and a carried lead shorter than
 // the arm needs is counted late.
