@@ -132,7 +132,59 @@ void Engine::process(std::uint32_t frames, std::span<const midi::MidiEvent> inpu
     advance_to(end);
     chord_count_ = chord_stream_.emit(start, end, chord_out_);
     cue_count_ = cue_stream_.emit(start, end, cue_out_);
+    merge_retimes(start);
     now_ = end;
+}
+
+void Engine::retime_cued(std::int64_t frame) noexcept {
+    const double now = seconds(frame);
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < cued_count_; ++i) {
+        CuedStroke c = cued_[i];
+        if (!(c.promised > now))
+            continue; // it sounds (or sounded) already
+        const double target = std::max(tracker_.time_of(c.beats), now);
+        if (std::abs(target - c.promised) >= kRetimeStep) {
+            if (pending_retime_count_ < pending_retimes_.size()) {
+                pending_retimes_[pending_retime_count_++] = {
+                    frame, c.channel, {c.promised - now, target - now}};
+                // What the reader will take it for: whole milliseconds from here.
+                c.promised = now + std::round((target - now) * 1000.0) / 1000.0;
+            } else {
+                ++retimes_dropped_;
+            }
+        }
+        cued_[kept++] = c;
+    }
+    cued_count_ = kept;
+}
+
+void Engine::merge_retimes(std::int64_t start) noexcept {
+    if (pending_retime_count_ == 0)
+        return;
+    // Each retime after the period's cue events at its frame (the stroke it names was cued
+    // before it).
+    std::size_t n = 0, cue = 0;
+    for (std::size_t r = 0; r < pending_retime_count_; ++r) {
+        const PendingRetime& p = pending_retimes_[r];
+        const auto frame = static_cast<std::uint32_t>(std::max<std::int64_t>(p.frame - start, 0));
+        while (cue < cue_count_ && cue_out_[cue].frame <= frame && n < cue_scratch_.size())
+            cue_scratch_[n++] = cue_out_[cue++];
+        const std::size_t written = midi::cue_lead::write_retime(
+            p.retime, frame, p.channel,
+            std::span<midi::MidiEvent>(cue_scratch_).subspan(n));
+        if (written == 0) {
+            ++retimes_dropped_;
+            continue;
+        }
+        n += written;
+        ++retimes_sent_;
+    }
+    while (cue < cue_count_ && n < cue_scratch_.size())
+        cue_scratch_[n++] = cue_out_[cue++];
+    std::copy_n(cue_scratch_.begin(), n, cue_out_.begin());
+    cue_count_ = n;
+    pending_retime_count_ = 0;
 }
 
 void Engine::handle(const midi::MidiEvent& event, std::int64_t frame) noexcept {
@@ -153,6 +205,8 @@ void Engine::handle(const midi::MidiEvent& event, std::int64_t frame) noexcept {
             pickup_pending_ = false;
             detect_pickup(time);
         }
+        if (cued_count_ > 0)
+            retime_cued(frame);
         last_activity_ = time;
         last_onset_ = time;
         if (settings_.harmony == Harmony::listen && settings_.downbeat_window > 0.0 &&
@@ -239,6 +293,7 @@ void Engine::end_phrase(std::int64_t frame) noexcept {
     running_ = false;
     decided_ = false;
     stroke_count_ = 0;
+    cued_count_ = 0;
     holding_ = false;
     held_chord_.reset();
     current_chord_.reset();
@@ -539,6 +594,16 @@ void Engine::commit_stroke(std::size_t index, std::int64_t frame) noexcept {
     for (const std::uint8_t key : keys) {
         chord_stream_.schedule_note(sound, sound + interval - gap, channel, key, next_.velocity);
         cue_stream_.schedule_note(frame, frame + interval - gap, channel, key, next_.velocity);
+    }
+    // Cued ahead, it may be retimed until it sounds.
+    if (lead > 0) {
+        if (cued_count_ == cued_.size()) { // the oldest has sounded long since
+            std::copy(cued_.begin() + 1, cued_.end(), cued_.begin());
+            --cued_count_;
+        }
+        cued_[cued_count_++] = {
+            s.beats, seconds(frame) + midi::cue_lead::milliseconds(settings_.lead) / 1000.0,
+            channel};
     }
     held_keys_ = keys;
     held_channel_ = channel;

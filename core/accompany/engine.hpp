@@ -7,6 +7,7 @@
 #include "accompany/output_stream.hpp"
 #include "accompany/settings.hpp"
 #include "accompany/tempo_tracker.hpp"
+#include "midi/cue_lead.hpp"
 #include "midi/midi_event.hpp"
 #include "model/chord_model.hpp"
 #include "model/template_chord_model.hpp"
@@ -77,7 +78,12 @@ struct Status {
 /// is committed is heard with it; with a downbeat window the downbeat stroke waits up to that long
 /// for the human's downbeat note, and its chord then fits it. A bar whose previous bar was silent
 /// rests; a silence longer than phrase_end_bars ends the phrase (everything is released) and the
-/// next note-on starts a new one.
+/// next note-on starts a new one. A stroke committed `lead` ahead keeps its chord, but its time is
+/// the tracker's to the end: after each of the human's onsets, every stroke cued and not yet
+/// sounding whose beat the tracker now puts elsewhere (by a millisecond or more) is retimed on
+/// the cue output (midi::cue_lead::Retime), so the arm, which needs the chord a long lead ahead but
+/// its time only its stroke's lead ahead, strikes on the beat as it is heard. `chords` keeps the
+/// committed times.
 ///
 /// Real time: the constructor allocates everything; process(), set_settings() and panic() do not
 /// allocate, lock or throw.
@@ -135,6 +141,11 @@ public:
     /// strokes and corrections), and corrective strokes added, since construction.
     [[nodiscard]] std::uint64_t chords_rechosen() const noexcept { return rechosen_; }
     [[nodiscard]] std::uint64_t corrections() const noexcept { return corrections_total_; }
+    /// Retimes written on the cue output, and those left out for want of room, since construction.
+    [[nodiscard]] std::uint64_t retimes() const noexcept { return retimes_sent_; }
+    [[nodiscard]] std::uint64_t retimes_dropped() const noexcept { return retimes_dropped_; }
+    /// A cued stroke is retimed when the tracker moves its beat by at least this much (s).
+    static constexpr double kRetimeStep = 0.001;
 
 private:
     struct PlannedStroke {
@@ -145,6 +156,19 @@ private:
         bool committed = false;
     };
     static constexpr std::size_t kMaxStrokes = 4 + kMaxCorrections;
+    /// A stroke on the cue output not yet sounding, as the cue's reader expects it.
+    struct CuedStroke {
+        double beats = 0.0;    ///< score position
+        double promised = 0.0; ///< s: when the cue stream says it sounds
+        std::uint8_t channel = 0;
+    };
+    static constexpr std::size_t kMaxCued = 16;
+    struct PendingRetime {
+        std::int64_t frame = 0;
+        std::uint8_t channel = 0;
+        midi::cue_lead::Retime retime;
+    };
+    static constexpr std::size_t kMaxRetimesPerPeriod = 32;
 
     static constexpr double kNoTime = 1.0e300;
     double seconds(std::int64_t frame) const noexcept { return frame / sample_rate_; }
@@ -172,6 +196,10 @@ private:
     music::Chord stroke_chord(std::size_t index) const noexcept;
     /// The human's downbeat note for the bar whose line is at `line` s, if it came already.
     void find_downbeat_note(double line) noexcept;
+    /// After an onset at `frame`: retimes the cued strokes whose beat the tracker has moved.
+    void retime_cued(std::int64_t frame) noexcept;
+    /// Puts this period's retimes among its cue events (cue_out_, frames from `start`).
+    void merge_retimes(std::int64_t start) noexcept;
     /// After a heard step: adds a corrective stroke when the chooser calls for another chord.
     void consider_correction(double now) noexcept;
     /// The chord the human hears now, if any.
@@ -192,7 +220,7 @@ private:
     MelodyBuffer melody_;
     KeyEstimator key_estimator_;
     OutputStream chord_stream_, cue_stream_;
-    std::array<midi::MidiEvent, max_events_per_period> chord_out_{}, cue_out_{};
+    std::array<midi::MidiEvent, max_events_per_period> chord_out_{}, cue_out_{}, cue_scratch_{};
     std::size_t chord_count_ = 0, cue_count_ = 0;
     std::array<midi::Note, MelodyBuffer::capacity> scratch_{};
     rt::SpscRing<BarReport> reports_;
@@ -233,6 +261,12 @@ private:
     music::Token downbeat_token_ = music::kRest;
     std::optional<music::Chord> held_chord_;
     std::uint64_t rechosen_ = 0, corrections_total_ = 0;
+    // Strokes cued ahead and not yet sounding, and this period's retimes of them.
+    std::array<CuedStroke, kMaxCued> cued_{};
+    std::size_t cued_count_ = 0;
+    std::array<PendingRetime, kMaxRetimesPerPeriod> pending_retimes_{};
+    std::size_t pending_retime_count_ = 0;
+    std::uint64_t retimes_sent_ = 0, retimes_dropped_ = 0;
     // The last committed stroke, released before the next.
     std::array<std::uint8_t, 3> held_keys_{};
     bool holding_ = false;

@@ -237,6 +237,13 @@ bool ArmDriver::post_cue(const robot::Cue& cue, double arrival) noexcept {
     return false;
 }
 
+bool ArmDriver::post_retime(double intended, double sound_time, double arrival) noexcept {
+    if (cues_.try_push({robot::Cue{music::Chord::C, sound_time}, arrival, intended}))
+        return true;
+    retimes_refused_.fetch_add(1, std::memory_order_relaxed);
+    return false;
+}
+
 void ArmDriver::request_rate(double rate) noexcept {
     if (usable_rate(rate))
         requested_rate_.store(rate);
@@ -260,6 +267,8 @@ ArmStatus ArmDriver::status() const noexcept {
     s.targets_sent = targets_sent_.load();
     s.keys_dropped = keys_dropped_.load();
     s.keys_late = keys_late_.load();
+    s.retimes = retimes_.load();
+    s.retimes_refused = retimes_refused_.load();
     return s;
 }
 
@@ -333,6 +342,16 @@ robot::ControllerSettings ArmDriver::networked_settings(double period) const {
 
 void ArmDriver::take_cue(robot::RobotController* controller, const PostedCue& cue,
                          double t) noexcept {
+    if (std::isfinite(cue.retimes)) {
+        const robot::RetimeResult r =
+            controller != nullptr
+                ? controller->retime(cue.retimes, cue.cue.sound_time, t)
+                : robot::RetimeResult::unknown;
+        const bool moved =
+            r == robot::RetimeResult::moved || r == robot::RetimeResult::moved_partly;
+        (moved ? retimes_ : retimes_refused_).fetch_add(1, std::memory_order_relaxed);
+        return;
+    }
     if (controller != nullptr && controller->cue(cue.cue, t))
         cues_taken_.fetch_add(1, std::memory_order_relaxed);
     else

@@ -82,12 +82,18 @@ struct ArmStatus {
     /// Key events popped after the period they were due in, on the host's clock: the control
     /// thread computed them too late for it (a loaded machine), and they went out a period late.
     std::uint64_t keys_late = 0;
+    /// Retimes that moved their stroke (wholly or as far as its move allowed), and those that came
+    /// too late for it or named no planned stroke (the stroke kept its time).
+    std::uint64_t retimes = 0;
+    std::uint64_t retimes_refused = 0;
 };
 
 /// A cue on its way to the control thread, with the time it arrived (now()'s clock; −∞: at once).
+/// A retime (`retimes` finite) gives the stroke due at `retimes` the new time `cue.sound_time`.
 struct PostedCue {
     robot::Cue cue;
     double arrival = 0.0;
+    double retimes = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// Drives the arm from its own control thread, in one of three modes: the built-in simulated arm
@@ -133,6 +139,11 @@ public:
     /// control cycle at or after `arrival` (now()'s clock); on the steady clock, at the next.
     bool post_cue(const robot::Cue& cue,
                   double arrival = -std::numeric_limits<double>::infinity()) noexcept;
+    /// A new time for a stroke cued before (robot::MotionPlanner::retime): the one due at
+    /// `intended` now sounds at `sound_time`. Taken in order with the cues; false when the ring
+    /// is full.
+    bool post_retime(double intended, double sound_time,
+                     double arrival = -std::numeric_limits<double>::infinity()) noexcept;
     /// The oldest key event the hand caused (time in now()'s clock); false when there is none.
     /// On the host's clock the consumer pops each period's keys before it posts the period's
     /// end (post_advance, advance_to): a key whose time is before the end of the period before
@@ -264,7 +275,8 @@ private:
     std::atomic<double> period_{0.0};
     std::atomic<double> controller_offset_{0.0};
     std::atomic<std::uint64_t> connections_{0}, failed_connections_{0}, cues_taken_{0},
-        cues_dropped_{0}, cycles_{0}, targets_sent_{0}, keys_dropped_{0}, keys_late_{0};
+        cues_dropped_{0}, cycles_{0}, targets_sent_{0}, keys_dropped_{0}, keys_late_{0}, retimes_{0},
+        retimes_refused_{0};
 
     mutable std::mutex mutex_; // guards message_, address_, on_change_
     std::string message_;

@@ -71,9 +71,54 @@ std::size_t stamp(std::span<const MidiEvent> cues, double lead_seconds, std::spa
     return n;
 }
 
+std::size_t write_retime(const Retime& retime, std::uint32_t frame, std::uint8_t channel,
+                         std::span<MidiEvent> out) noexcept {
+    if (out.size() < retime_events)
+        return 0;
+    const auto ms = [](double seconds) {
+        if (!(seconds > 0.0))
+            return 0;
+        if (seconds >= max_seconds)
+            return 16383;
+        return static_cast<int>(std::lround(seconds * 1000.0));
+    };
+    const int from = ms(retime.from);
+    const int to = ms(retime.to);
+    const auto high = [](int v) { return static_cast<std::uint8_t>(v >> 7); };
+    const auto low = [](int v) { return static_cast<std::uint8_t>(v & 0x7F); };
+    const auto c = static_cast<std::uint8_t>(channel & 0x0F);
+    out[0] = controller(frame, c, retime_from_msb, high(from));
+    out[1] = controller(frame, c, retime_from_lsb, low(from));
+    out[2] = controller(frame, c, retime_to_msb, high(to));
+    out[3] = controller(frame, c, retime_to_lsb, low(to));
+    return retime_events;
+}
+
 bool Reader::read(const MidiEvent& event) noexcept {
     if (event.size != 3 || (event.bytes[0] & 0xF0) != control_status)
         return false;
+    const std::uint8_t number = event.bytes[1];
+    const int value = event.bytes[2] & 0x7F;
+    if (number == retime_from_msb || number == retime_to_msb) {
+        retime_msb_ = value;
+        retime_pair_ = number;
+        if (number == retime_from_msb)
+            from_ms_ = -1; // a new retime begins
+        return true;
+    }
+    if (number == retime_from_lsb || number == retime_to_lsb) {
+        const bool paired = retime_msb_ >= 0 && retime_pair_ + 32 == number;
+        const int ms = paired ? (retime_msb_ << 7) | value : -1;
+        retime_msb_ = -1;
+        if (number == retime_from_lsb) {
+            from_ms_ = ms;
+        } else {
+            if (ms >= 0 && from_ms_ >= 0)
+                retime_ = Retime{from_ms_ / 1000.0, ms / 1000.0};
+            from_ms_ = -1;
+        }
+        return true;
+    }
     if (event.bytes[1] == msb_controller) {
         msb_ = event.bytes[2] & 0x7F;
         return true;
@@ -85,6 +130,12 @@ bool Reader::read(const MidiEvent& event) noexcept {
         return true;
     }
     return false;
+}
+
+std::optional<Retime> Reader::take_retime() noexcept {
+    std::optional<Retime> r = retime_;
+    retime_.reset();
+    return r;
 }
 
 std::optional<double> Reader::lead() const noexcept {

@@ -31,6 +31,57 @@ double MotionPlanner::required_lead() const noexcept {
 bool MotionPlanner::cue(const Cue& cue, double now) noexcept {
     if (!std::isfinite(cue.sound_time) || !std::isfinite(now) || count_ == kCapacity)
         return false;
+    const PlannedStroke s = plan(cue, now, nullptr);
+    queue_[(head_ + count_) % kCapacity] = s;
+    ++count_;
+    last_ = s;
+    any_ = true;
+    return true;
+}
+
+RetimeResult MotionPlanner::retime(double intended, double sound_time,
+                                   double frozen_until) noexcept {
+    if (!std::isfinite(intended) || !std::isfinite(sound_time) || !std::isfinite(frozen_until))
+        return RetimeResult::unknown;
+    std::size_t first = 0;
+    while (first < count_ && !(std::abs(stroke(first).intended - intended) <= kRetimeMatch))
+        ++first;
+    if (first == count_)
+        return RetimeResult::unknown;
+    if (stroke(first).start < frozen_until)
+        return RetimeResult::too_late;
+    // From the stroke before it (or the last one done, or none), plan it and those after again.
+    if (first > 0) {
+        last_ = stroke(first - 1);
+        any_ = true;
+    } else {
+        last_ = forgotten_;
+        any_ = any_forgotten_;
+    }
+    RetimeResult result = RetimeResult::moved;
+    for (std::size_t i = first; i < count_; ++i) {
+        const PlannedStroke old = stroke(i);
+        const bool moving = old.move.keys != 0 && old.move_start < frozen_until;
+        Cue cue{old.chord, i == first ? sound_time : old.intended};
+        PlannedStroke fresh = plan(cue, std::max(old.arrival, frozen_until), moving ? &old : nullptr);
+        fresh.arrival = old.arrival;
+        if (i == first && fresh.late)
+            result = RetimeResult::moved_partly;
+        slot(i) = fresh;
+        last_ = fresh;
+        any_ = true;
+    }
+    return result;
+}
+
+double MotionPlanner::settling_move(double window, double needed) const noexcept {
+    // The hand arrives up to arrive_early before the stroke, so a retime can bring it forward.
+    const double early = std::clamp(window - needed, 0.0, timing_.arrive_early);
+    return std::max(window - early, needed);
+}
+
+PlannedStroke MotionPlanner::plan(const Cue& cue, double now,
+                                  const PlannedStroke* kept) const noexcept {
     const double d = keyboard_->geometry().white_key_width;
     const double duration = profile_->duration();
     PlannedStroke s;
@@ -43,7 +94,12 @@ bool MotionPlanner::cue(const Cue& cue, double now) noexcept {
         start = std::max(start, last_.end); // never overlap the stroke before
     const double from = any_ ? last_.x : settled_x_;
     const int keys = static_cast<int>(std::lround((s.x - from) / d));
-    if (keys != 0) {
+    if (kept != nullptr) {
+        // A move under way keeps its course: the stroke waits for its end.
+        s.move = kept->move;
+        s.move_start = kept->move_start;
+        start = std::max(start, s.move_start + s.move.duration);
+    } else if (keys != 0) {
         const double needed = shortest_switch(keys * d, timing_.switching);
         ChordSwitch move;
         double move_start = now;
@@ -56,7 +112,7 @@ bool MotionPlanner::cue(const Cue& cue, double now) noexcept {
                 move.keys = keys;
                 move.distance = keys * d;
                 move_start = now;
-                move.duration = std::max(start - now, needed);
+                move.duration = settling_move(start - now, needed);
                 move.late = start - now < needed;
             }
         } else {
@@ -64,7 +120,7 @@ bool MotionPlanner::cue(const Cue& cue, double now) noexcept {
                 move_start = std::max(now, last_.end);
             move.keys = keys;
             move.distance = keys * d;
-            move.duration = std::max(start - move_start, needed);
+            move.duration = settling_move(start - move_start, needed);
             move.late = start - move_start < needed;
         }
         move.start = 0.0; // offsets are taken from move_start
@@ -79,11 +135,8 @@ bool MotionPlanner::cue(const Cue& cue, double now) noexcept {
     s.end = start + duration;
     s.delay = std::max(0.0, start - ideal);
     s.late = s.delay > 1e-9;
-    queue_[(head_ + count_) % kCapacity] = s;
-    ++count_;
-    last_ = s;
-    any_ = true;
-    return true;
+    s.arrival = now;
+    return s;
 }
 
 double MotionPlanner::along(double t) const noexcept {
@@ -119,6 +172,8 @@ Pose MotionPlanner::reference(double t) const noexcept {
 void MotionPlanner::forget_before(double t) noexcept {
     while (count_ > 0 && queue_[head_].end < t) {
         settled_x_ = queue_[head_].x;
+        forgotten_ = queue_[head_];
+        any_forgotten_ = true;
         head_ = (head_ + 1) % kCapacity;
         --count_;
     }

@@ -23,6 +23,9 @@ struct Cue {
 struct PlannerTiming {
     double stroke_lead = 0.255; ///< s from a stroke's commanded start to its note sounding
     SwitchLimits switching;
+    /// s: a move that has the time ends this long before its stroke, the hand hovering over the
+    /// new chord, so that a retime can bring the stroke that much earlier.
+    double arrive_early = 0.1;
 };
 
 /// One planned keystroke: where, when it starts, and when it should sound.
@@ -36,6 +39,15 @@ struct PlannedStroke {
     double delay = 0.0;      ///< s it is late by (0 when on time)
     ChordSwitch move;        ///< the move into this chord (keys = 0 when the hand was there)
     double move_start = 0.0; ///< s, absolute start of that move
+    double arrival = 0.0;    ///< s, when its cue arrived (no move starts before)
+};
+
+/// What a retime did to the stroke it named.
+enum class RetimeResult {
+    moved,        ///< the stroke starts when the new time asks
+    moved_partly, ///< towards it, as far as the move into its chord or the stroke before allow
+    too_late,     ///< the stroke is already under way or within the preview: it keeps its time
+    unknown,      ///< no planned stroke was due at that time
 };
 
 /// Turns the accompanist's cue stream into the hand's Cartesian reference: strokes (the Matsuoka
@@ -43,7 +55,9 @@ struct PlannedStroke {
 /// the keyboard's x (ChordSwitch, borrowing ζ of the last stroke when the gap is short). Each cue
 /// is planned when it arrives, after those already planned: the stroke starts stroke_lead before
 /// the cue's sound time; a chord change moves the hand in the window between the last stroke's
-/// release (or the cue's arrival, whichever is later) and that start. When the window is too short
+/// release (or the cue's arrival, whichever is later) and that start, ending up to arrive_early
+/// before it where the window is long enough (a retime can then bring the stroke forward; see
+/// retime()). When the window is too short
 /// the move takes its shortest time and the stroke waits for it (late); a stroke that would
 /// overlap the one before waits for it as well.
 ///
@@ -60,6 +74,14 @@ public:
     /// Plans the cue's stroke, `now` being the time it arrived. False when the queue is full
     /// or the cue's time is not finite (the cue is dropped).
     bool cue(const Cue& cue, double now) noexcept;
+
+    /// A new sound time for the stroke that was to sound at `intended` (within kRetimeMatch): it
+    /// is planned again from there, and the strokes after it with it, as if their cues had come
+    /// with those times. Nothing before `frozen_until` changes (the reference the controller has
+    /// already looked at): a stroke starting before it keeps its time, a move under way its
+    /// course, and the stroke then starts no earlier than that move ends.
+    RetimeResult retime(double intended, double sound_time, double frozen_until) noexcept;
+    static constexpr double kRetimeMatch = 0.002; ///< s: a retime names its stroke's time so
 
     /// The hand's reference pose at time t (base frame). Times at or after the last call to
     /// forget_before() only.
@@ -88,6 +110,14 @@ public:
     double required_lead() const noexcept;
 
 private:
+    /// Plans `cue` after last_ (the stroke before it, when any_), no move starting before
+    /// `now`; `kept` is a move already under way to keep.
+    PlannedStroke plan(const Cue& cue, double now, const PlannedStroke* kept) const noexcept;
+    /// A move's duration in a window of `window` s that needs `needed`: the window, less up to
+    /// arrive_early where it is longer than needed.
+    double settling_move(double window, double needed) const noexcept;
+    PlannedStroke& slot(std::size_t i) noexcept { return queue_[(head_ + i) % kCapacity]; }
+
     const Keyboard* keyboard_;
     const StrokeProfile* profile_;
     StrokeSettings stroke_;
@@ -99,6 +129,8 @@ private:
     std::size_t count_ = 0;
     PlannedStroke last_{};
     bool any_ = false;
+    PlannedStroke forgotten_{}; ///< the last stroke forget_before() dropped
+    bool any_forgotten_ = false;
 };
 
 } // namespace duet::robot

@@ -63,6 +63,11 @@ bool RobotController::cue(const Cue& cue, double now) noexcept {
     return planner_.cue(cue, now);
 }
 
+RetimeResult RobotController::retime(double intended, double sound_time, double now) noexcept {
+    return planner_.retime(intended, sound_time,
+                           now + (settings_.horizon + 1) * settings_.period);
+}
+
 const Joints& RobotController::cycle(double now) noexcept {
     report_ = CycleReport{};
     planner_.forget_before(now);

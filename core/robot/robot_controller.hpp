@@ -69,6 +69,9 @@ public:
 
     /// A cue arrived at `now` (the planner plans its stroke). False when it was dropped.
     bool cue(const Cue& cue, double now) noexcept;
+    /// A new sound time for the stroke due at `intended`, at `now` (MotionPlanner::retime):
+    /// nothing the next cycle's MPC horizon looks at changes.
+    RetimeResult retime(double intended, double sound_time, double now) noexcept;
     /// The cycle at time `now`: the target for now + period.
     const Joints& cycle(double now) noexcept;
     /// Stops the arm (the limiter's smooth stop) and latches `fault`.

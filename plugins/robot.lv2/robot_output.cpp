@@ -212,8 +212,15 @@ void RobotOutput::read_cues(std::uint32_t frames, double period_start) noexcept 
         read_notes_and_controllers(sequence, atom_sequence_, midi_event_, frames, cue_notes_);
     for (std::size_t i = 0; i < notes.count; ++i) {
         const midi::MidiEvent& e = cue_notes_[i];
-        if (stream_lead_.read(e))
+        if (stream_lead_.read(e)) {
+            if (const std::optional<midi::cue_lead::Retime> r = stream_lead_.take_retime()) {
+                // The stroke it names was cued before it: the group in progress is complete.
+                if (const auto group = chords_.finish())
+                    cue(*group, period_start, group_lead_);
+                retime(*r, e.frame, period_start);
+            }
             continue;
+        }
         const bool note_on = (e.bytes[0] & 0xF0) == 0x90 && e.bytes[2] > 0;
         if (!note_on)
             continue;
@@ -247,6 +254,14 @@ void RobotOutput::cue(const CueGroup& group, double period_start, double lead) n
     if (strike - arrival < driver_->status().required_lead)
         ++late_;
     driver_->post_cue({*group.chord, strike}, arrival);
+}
+
+void RobotOutput::retime(const midi::cue_lead::Retime& retime, std::uint32_t frame,
+                         double period_start) noexcept {
+    // Both times as cue() reckons a strike: from the arrival, a key period early.
+    const double arrival = period_start + static_cast<double>(frame) / sample_rate_;
+    driver_->post_retime(arrival + retime.from - key_latency_, arrival + retime.to - key_latency_,
+                         arrival);
 }
 
 void RobotOutput::patch(const LV2_Atom_Object& object) noexcept {

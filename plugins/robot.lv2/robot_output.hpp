@@ -40,7 +40,9 @@ namespace duet::plugins::robot {
 /// the hand struck at driver time k goes out at the frame (k − t + period) · rate of the next
 /// period, clamped into it (one period late, spacing kept). In simulation and emulator modes
 /// keys_out is what sounds, so the hand strikes a period early (the lead output includes that
-/// period): the keys sound when the cue said.
+/// period): the keys sound when the cue said. A retime on the cue stream (midi::cue_lead::Retime)
+/// moves the stroke it names, reckoned the same way, as far as the planner can
+/// (robot::MotionPlanner::retime).
 ///
 /// Threads: the constructor loads the arm, measures its strokes and starts the control thread;
 /// run() only reads and writes lock-free rings and atomics, never allocating, locking or
@@ -69,6 +71,9 @@ private:
     void apply_controls() noexcept;
     void read_cues(std::uint32_t frames, double period_start) noexcept;
     void cue(const CueGroup& group, double period_start, double lead) noexcept;
+    /// A retime on the cue stream at `frame`: the stroke it names gets its new time.
+    void retime(const midi::cue_lead::Retime& retime, std::uint32_t frame,
+                double period_start) noexcept;
     /// The lead of the cues arriving now: the one the cue stream carries (midi::cue_lead), or
     /// the cue_lead control for a stream that carries none.
     double cue_lead() const noexcept;

@@ -6,6 +6,7 @@
 // emulated controller on loopback that the test kills and brings back.
 #include "../core/arm/loopback_controller.hpp"
 #include "lv2_test_host.hpp"
+#include "midi/cue_lead.hpp"
 #include "robot/keyboard.hpp"
 #include "robot/kinematics.hpp"
 #include "robot/robot_controller.hpp"
@@ -257,6 +258,40 @@ TEST(RobotPlugin, ASkippedCycleMovesTheSimulatedArmsClockOnWithTheHosts) {
     EXPECT_NEAR((static_cast<double>(first->frame) - static_cast<double>(cued)) / rate, lead + 0.2,
                 0.002);
     EXPECT_EQ(rt.host.allocations(), 0u);
+}
+
+// A retime on the cue stream (midi::cue_lead) moves the stroke it names: the hand, cued a lead
+// ahead, strikes when the retime says, 60 ms later or 60 ms earlier, in the host's frames.
+TEST(RobotPlugin, ARetimeMovesTheStrokeItNames) {
+    for (const double shift : {0.06, -0.06}) {
+        RealTimeHost rt;
+        ASSERT_TRUE(rt.status_is(statuses::running));
+        const float lead = rt.out(symbols::lead);
+        rt.host.control(symbols::cue_lead) = lead + 0.2f;
+        const std::uint64_t cued = rt.cue({65, 69, 72}); // F A C: the hand moves from C
+        const double due = static_cast<double>(cued) / rate + static_cast<double>(lead + 0.2f);
+        const std::uint64_t at = cued + static_cast<std::uint64_t>(0.3 * rate);
+        std::array<midi::MidiEvent, 4> retime{};
+        ASSERT_EQ(midi::cue_lead::write_retime({due - static_cast<double>(at) / rate,
+                                                due + shift - static_cast<double>(at) / rate},
+                                               0, 0, retime),
+                  4u);
+        for (const midi::MidiEvent& e : retime)
+            rt.host.queue_midi(symbols::cue_in, at,
+                               std::array<std::uint8_t, 3>{e.bytes[0], e.bytes[1], e.bytes[2]});
+        ASSERT_TRUE(rt.run_until([&] { return rt.pitch_classes_struck().size() == 3; }))
+            << rt.counters();
+        const auto keys = rt.keys();
+        const auto first = std::find_if(keys.begin(), keys.end(),
+                                        [](const auto& k) { return (k.bytes[0] & 0xF0) == 0x90; });
+        ASSERT_NE(first, keys.end());
+        // Within the simulated contact's fraction of a millisecond and the retime's rounding to
+        // whole milliseconds.
+        EXPECT_NEAR(static_cast<double>(first->frame) / rate, due + shift, 0.0025)
+            << "shift " << shift;
+        EXPECT_EQ(rt.out(symbols::late_keys), 0.0f);
+        EXPECT_EQ(rt.host.allocations(), 0u);
+    }
 }
 
 // The accompanist's cues carry their lead: the arm strikes that long after the cue, whatever its

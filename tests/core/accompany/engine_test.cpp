@@ -274,6 +274,65 @@ TEST(Engine, AnticipatingTheCueStreamIsTheChordStreamLeadEarlierAtAnyPeriod) {
     }
 }
 
+// A stroke committed a second ahead is retimed as the human slows: quarter notes at 120 BPM for
+// two bars, then at 100 BPM (beats of 0.6 s), so bar 4's downbeat comes at 1 + 8 · 0.5 + 4 · 0.6
+// = 7.4 s, not the 7.0 s the first tempo puts it at (a second before it, the tracker has heard
+// three of the slower beats, and puts it at 7.35 s). Each retime names the stroke by the time its
+// cue promised (the cue's frame plus the lead), and the last one leaves it nearer the human's
+// downbeat than its commit did; chords_out keeps the committed time.
+TEST(Engine, AStrokeCuedAheadIsRetimedTowardsTheBeatAsTheHumanSlows) {
+    Settings s = template_settings();
+    s.lead = 1.0;
+    s.decision = DecisionMode::anticipate;
+    Engine engine(kRate, s, nullptr);
+    std::vector<midi::Note> notes;
+    const std::vector<int> bar = {60, 64, 67, 72};
+    double t = 1.0;
+    for (int b = 0; b < 5; ++b)
+        for (int i = 0; i < 4; ++i) {
+            const double beat = b < 2 ? 0.5 : 0.6;
+            midi::Note n;
+            n.pitch = static_cast<std::uint8_t>(bar[static_cast<std::size_t>(i)]);
+            n.velocity = 90;
+            n.on = t;
+            n.off = t + 0.9 * beat;
+            notes.push_back(n);
+            t += beat;
+        }
+    const auto run = perform(engine, note_events(notes, kRate), frame(16.0));
+    const std::vector<std::int64_t> cued = stroke_frames(run.cues);
+    const std::vector<std::int64_t> struck = stroke_frames(run.chords);
+    ASSERT_EQ(cued.size(), struck.size());
+    ASSERT_FALSE(run.retimes.empty());
+    EXPECT_EQ(engine.retimes(), run.retimes.size());
+    EXPECT_EQ(engine.retimes_dropped(), 0u);
+    // Follow each stroke through its retimes, as the robot does.
+    std::vector<double> promised;
+    for (std::int64_t c : cued)
+        promised.push_back(static_cast<double>(c) / kRate + 1.0);
+    for (const test::TimedRetime& r : run.retimes) {
+        const double at = static_cast<double>(r.frame) / kRate;
+        const auto named = std::find_if(promised.begin(), promised.end(), [&](double p) {
+            return std::abs(p - (at + r.retime.from)) <= 0.001;
+        });
+        ASSERT_NE(named, promised.end()) << "a retime at " << at << " s names no stroke";
+        EXPECT_GT(*named, at) << "a stroke retimed after it sounded";
+        *named = at + r.retime.to;
+    }
+    // chords_out: the committed times, the lead after each cue.
+    for (std::size_t i = 0; i < cued.size(); ++i)
+        EXPECT_EQ(struck[i], cued[i] + 48000);
+    // Bar 4's stroke: committed towards 7.0 s, retimed towards 7.4 s.
+    const auto bar_4 = std::min_element(cued.begin(), cued.end(), [](std::int64_t a, std::int64_t b) {
+        return std::abs(a / kRate + 1.0 - 7.4) < std::abs(b / kRate + 1.0 - 7.4);
+    });
+    const std::size_t i = static_cast<std::size_t>(bar_4 - cued.begin());
+    const double committed = static_cast<double>(struck[i]) / kRate;
+    EXPECT_GT(7.4 - committed, 0.02) << "committed " << committed << " s";
+    EXPECT_LT(std::abs(promised[i] - 7.4), 0.5 * std::abs(committed - 7.4))
+        << "committed " << committed << " s, retimed to " << promised[i] << " s";
+}
+
 } // namespace
 } // namespace duet::accompany
 

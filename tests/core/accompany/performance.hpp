@@ -4,6 +4,7 @@
 
 #include "accompany/engine.hpp"
 #include "accompany/offline.hpp"
+#include "midi/cue_lead.hpp"
 #include "midi/note.hpp"
 
 #include <algorithm>
@@ -22,8 +23,15 @@ struct TimedEvent {
     bool on() const { return (status & 0xF0) == 0x90 && velocity > 0; }
 };
 
+/// A retime on the cue output (midi::cue_lead::Retime) at its absolute frame.
+struct TimedRetime {
+    std::int64_t frame = 0;
+    midi::cue_lead::Retime retime;
+};
+
 struct Performance {
-    std::vector<TimedEvent> chords, cues;
+    std::vector<TimedEvent> chords, cues; ///< note events only
+    std::vector<TimedRetime> retimes;     ///< the cue output's retimes
     std::vector<BarReport> reports;
     std::vector<Status> status; ///< after each period
 };
@@ -55,11 +63,18 @@ inline Performance perform(Engine& engine, const std::vector<TimedEvent>& input,
         engine.sample_rate();
     const auto run = run_offline(engine, messages, period, tail,
                                  [&](const Engine& e) { out.status.push_back(e.status()); });
+    midi::cue_lead::Reader reader;
     for (const auto& [chords, events] :
          {std::pair{&run.chords, &out.chords}, std::pair{&run.cues, &out.cues}})
-        for (const TimedMessage& m : *chords)
+        for (const TimedMessage& m : *chords) {
+            if (events == &out.cues && reader.read(m.message)) {
+                if (const auto r = reader.take_retime())
+                    out.retimes.push_back({m.frame, *r});
+                continue;
+            }
             events->push_back(
                 {m.frame, m.message.bytes[0], m.message.bytes[1], m.message.bytes[2]});
+        }
     out.reports = run.reports;
     return out;
 }

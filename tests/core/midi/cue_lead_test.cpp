@@ -82,5 +82,62 @@ TEST(CueLead, TheReaderTakesAWholePairAndIgnoresEverythingElse) {
     EXPECT_DOUBLE_EQ(*reader.lead(), 0.251);
 }
 
+// A retime of the stroke due in 963.6 ms to 1001.4 ms, at frame 40 on channel 3: from rounds to
+// 964 = 7 · 128 + 68 (CC 17 = 7, CC 49 = 68), to to 1001 = 7 · 128 + 105 (CC 18, CC 50).
+TEST(CueRetime, ItIsWrittenAsTwoPairsAndReadBackWhole) {
+    std::array<MidiEvent, 4> out{};
+    ASSERT_EQ(cue_lead::write_retime({0.9636, 1.0014}, 40, 3, out), 4u);
+    const std::array<std::array<std::uint8_t, 3>, 4> expected = {
+        {{0xB3, 17, 7}, {0xB3, 49, 68}, {0xB3, 18, 7}, {0xB3, 50, 105}}};
+    for (std::size_t i = 0; i < out.size(); ++i) {
+        EXPECT_EQ(out[i].frame, 40u);
+        EXPECT_EQ(out[i].bytes[0], expected[i][0]) << i;
+        EXPECT_EQ(out[i].bytes[1], expected[i][1]) << i;
+        EXPECT_EQ(out[i].bytes[2], expected[i][2]) << i;
+    }
+    cue_lead::Reader reader;
+    for (std::size_t i = 0; i < 3; ++i) {
+        EXPECT_TRUE(reader.read(out[i]));
+        EXPECT_FALSE(reader.take_retime()) << "complete only with its last controller";
+    }
+    EXPECT_TRUE(reader.read(out[3]));
+    const auto r = reader.take_retime();
+    ASSERT_TRUE(r);
+    EXPECT_DOUBLE_EQ(r->from, 0.964);
+    EXPECT_DOUBLE_EQ(r->to, 1.001);
+    EXPECT_FALSE(reader.take_retime()) << "taken once";
+    EXPECT_FALSE(reader.lead()) << "a retime is no lead";
+    // No room: nothing written.
+    std::array<MidiEvent, 3> small{};
+    EXPECT_EQ(cue_lead::write_retime({0.5, 0.6}, 0, 0, small), 0u);
+}
+
+TEST(CueRetime, AHalfRetimeOrAStrayPairIsNone) {
+    std::array<MidiEvent, 4> out{};
+    ASSERT_EQ(cue_lead::write_retime({0.5, 0.6}, 0, 0, out), 4u);
+    cue_lead::Reader reader;
+    // The `to` pair without its `from`: nothing.
+    reader.read(out[2]);
+    reader.read(out[3]);
+    EXPECT_FALSE(reader.take_retime());
+    // A `from` MSB followed by the `to` LSB: the pair is broken, nothing.
+    reader.read(out[0]);
+    reader.read(out[3]);
+    EXPECT_FALSE(reader.take_retime());
+    // A lead pair between the two halves leaves both whole.
+    reader.read(out[0]);
+    reader.read(out[1]);
+    reader.read(message(0, 0xB0, 16, 1));
+    reader.read(message(0, 0xB0, 48, 0));
+    reader.read(out[2]);
+    reader.read(out[3]);
+    const auto r = reader.take_retime();
+    ASSERT_TRUE(r);
+    EXPECT_DOUBLE_EQ(r->from, 0.5);
+    EXPECT_DOUBLE_EQ(r->to, 0.6);
+    ASSERT_TRUE(reader.lead());
+    EXPECT_DOUBLE_EQ(*reader.lead(), 0.128);
+}
+
 } // namespace
 } // namespace duet::midi
