@@ -44,6 +44,8 @@ ArmLinkState derive_arm_link(const ArmView& view) {
         }
         s.late_cues = arm->control(rob::symbols::late_cues);
         s.late_keys = arm->control(rob::symbols::late_keys);
+        s.retimes = arm->control(rob::symbols::retimes);
+        s.late_retimes = arm->control(rob::symbols::late_retimes);
     }
     if (!s.arm_active) {
         s.partner = PartnerSource::chords;
@@ -147,6 +149,9 @@ std::string ArmLink::describe() const {
     if (state_.late_keys > 0.0f)
         line += "; " + std::to_string(static_cast<long>(state_.late_keys)) +
                 " keys went out a period late";
+    if (state_.retimes > 0.0f || state_.late_retimes > 0.0f)
+        line += "; " + std::to_string(static_cast<long>(state_.retimes)) + " strokes retimed (" +
+                std::to_string(static_cast<long>(state_.late_retimes)) + " too late)";
     return line;
 }
 

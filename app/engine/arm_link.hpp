@@ -37,6 +37,8 @@ struct ArmLinkState {
     std::string synth_port;   ///< what the synth sounds: partner_port, or none for a real piano
     float late_cues = 0;      ///< cues the arm got with less than the lead it needs
     float late_keys = 0;      ///< keys the simulated arm computed too late for their period
+    float retimes = 0;        ///< strokes the arm moved to a retimed time
+    float late_retimes = 0;   ///< retimes too late to move their stroke
 
     friend bool operator==(const ArmLinkState&, const ArmLinkState&) = default;
 };

@@ -28,6 +28,8 @@ enum PortIndex : std::uint32_t {
     port_free_wheeling, ///< control in (lv2:freeWheeling): 1 while the host runs faster than real
                         ///< time
     port_late_keys,     ///< control out: keys the arm's thread computed too late for their period
+    port_retimes,       ///< control out: retimes that moved their stroke
+    port_late_retimes,  ///< control out: retimes too late for their stroke, or naming none
     port_count
 };
 

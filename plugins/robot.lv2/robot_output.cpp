@@ -352,6 +352,8 @@ void RobotOutput::write_outputs() noexcept {
     set_output(port_cues_dropped, static_cast<float>(s.cues_dropped + unplayable_));
     set_output(port_late_cues, static_cast<float>(late_));
     set_output(port_late_keys, static_cast<float>(s.keys_late));
+    set_output(port_retimes, static_cast<float>(s.retimes));
+    set_output(port_late_retimes, static_cast<float>(s.retimes_refused));
     set_output(port_connections, static_cast<float>(s.connections));
 }
 

@@ -57,6 +57,8 @@ inline constexpr const char* lookahead = "lookahead";
 inline constexpr const char* gain = "gain";
 inline constexpr const char* free_wheeling = "free_wheeling";
 inline constexpr const char* late_keys = "late_keys";
+inline constexpr const char* retimes = "retimes";
+inline constexpr const char* late_retimes = "late_retimes";
 } // namespace symbols
 
 /// Values of the `mode` control (arm::ArmMode).

@@ -28,6 +28,8 @@ constexpr const char* kStatus = plugins::robot::symbols::status;
 constexpr const char* kLead = plugins::robot::symbols::lead;
 constexpr const char* kLateCues = plugins::robot::symbols::late_cues;
 constexpr const char* kLateKeys = plugins::robot::symbols::late_keys;
+constexpr const char* kRetimes = plugins::robot::symbols::retimes;
+constexpr const char* kLateRetimes = plugins::robot::symbols::late_retimes;
 constexpr std::array<const char*, robot::kJointCount> kJoints = {"joint_1", "joint_2", "joint_3",
                                                                  "joint_4", "joint_5", "joint_6"};
 /// Names of the status values 0 … 7, when the port has no scale points.
@@ -90,6 +92,11 @@ RobotPanel::RobotPanel(const robot::RobotModel& model, QWidget* parent) : QWidge
     late_keys_->setObjectName(QStringLiteral("late_keys"));
     late_keys_->setToolTip(tr("Keys the simulated arm computed too late for their audio period "
                               "(a loaded machine): each sounded a period late"));
+    retimes_ = new QLabel(this);
+    retimes_->setObjectName(QStringLiteral("retimes"));
+    retimes_->setToolTip(tr("Strokes whose time the accompanist settled after their chord, as it "
+                            "heard the beat, and those that came too late to move (they kept "
+                            "their first time)"));
     piano_ = new QComboBox(this);
     piano_->setObjectName(QStringLiteral("piano_port"));
     piano_->setToolTip(tr("In robot mode the real piano sounds: its MIDI output is what the meter "
@@ -102,6 +109,7 @@ RobotPanel::RobotPanel(const robot::RobotModel& model, QWidget* parent) : QWidge
     readings->addRow(tr("Required lead"), lead_);
     readings->addRow(tr("Late cues"), late_);
     readings->addRow(tr("Late keys"), late_keys_);
+    readings->addRow(tr("Retimes"), retimes_);
     readings->addRow(tr("Piano MIDI out"), piano_);
     column->addLayout(readings);
 
@@ -144,6 +152,8 @@ void RobotPanel::set_surface(ControlSurface* robot) {
     lead_port_ = port(kLead);
     late_port_ = port(kLateCues);
     late_keys_port_ = port(kLateKeys);
+    retimes_port_ = port(kRetimes);
+    late_retimes_port_ = port(kLateRetimes);
     for (std::size_t j = 0; j < joint_ports_.size(); ++j)
         joint_ports_[j] = port(kJoints[j]);
     reset_pending_ = false;
@@ -194,6 +204,7 @@ void RobotPanel::refresh() {
         lead_->setText(QStringLiteral("–"));
         late_->setText(QStringLiteral("–"));
         late_keys_->setText(QStringLiteral("–"));
+        retimes_->setText(QStringLiteral("–"));
         for (QLabel* label : joints_)
             label->setText(QStringLiteral("–"));
         return;
@@ -236,6 +247,12 @@ void RobotPanel::refresh() {
     };
     show_count(late_, late_port_);
     show_count(late_keys_, late_keys_port_);
+    if (retimes_port_ && late_retimes_port_)
+        retimes_->setText(tr("%1 moved, %2 too late")
+                              .arg(double(surface_->control(*retimes_port_)), 0, 'f', 0)
+                              .arg(double(surface_->control(*late_retimes_port_)), 0, 'f', 0));
+    else
+        retimes_->setText(QStringLiteral("–"));
 
     robot::Joints q = robot::Joints::Zero();
     for (std::size_t j = 0; j < joint_ports_.size(); ++j) {

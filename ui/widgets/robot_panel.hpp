@@ -27,12 +27,14 @@ class EmergencyStopButton;
 /// Reset button (pulses the `reset` trigger: clears a fault or a protective stop, retries a lost
 /// connection) and Keyboard… (asks for the calibration editor), the arm's status and the lead it
 /// requires, the cues that came too late for it and the keys its simulation computed too late
-/// for their period (each red when any did), the real piano's MIDI output (robot mode: the
+/// for their period (each red when any did), the strokes retimed and the retimes too late to move
+/// theirs, the real piano's MIDI output (robot mode: the
 /// partner the meter measures; the host offers the ports), the six joint angles, and the arm
 /// drawn from them from the side and from above (ArmView).
 ///
 /// Fed from the robot plugin's controls by refresh() (the window's ~30 Hz timer): symbols mode,
-/// emergency_stop, reset (inputs), status, lead, late_cues, late_keys, joint_1 … joint_6
+/// emergency_stop, reset (inputs), status, lead, late_cues, late_keys, retimes, late_retimes,
+/// joint_1 … joint_6
 /// (outputs). A port the surface lacks shows "–" and its widget is disabled.
 class RobotPanel : public QWidget {
     Q_OBJECT
@@ -56,6 +58,7 @@ public:
     QLabel* lead_label() const { return lead_; }
     QLabel* late_cues_label() const { return late_; }
     QLabel* late_keys_label() const { return late_keys_; }
+    QLabel* retimes_label() const { return retimes_; }
     /// The MIDI outputs offered as the real piano's (robot mode: what the meter measures), and
     /// the one the session names (shown even when absent).
     void set_piano_ports(const QStringList& ports, const QString& current);
@@ -78,7 +81,8 @@ private:
     void pulse_reset();
 
     ControlSurface* surface_ = nullptr;
-    Port mode_port_, reset_port_, status_port_, lead_port_, late_port_, late_keys_port_;
+    Port mode_port_, reset_port_, status_port_, lead_port_, late_port_, late_keys_port_,
+        retimes_port_, late_retimes_port_;
     std::array<Port, robot::kJointCount> joint_ports_{};
     bool reset_pending_ = false;
     std::optional<float> shown_status_;
@@ -91,6 +95,7 @@ private:
     QLabel* lead_ = nullptr;
     QLabel* late_ = nullptr;
     QLabel* late_keys_ = nullptr;
+    QLabel* retimes_ = nullptr;
     QComboBox* piano_ = nullptr;
     std::array<QLabel*, robot::kJointCount> joints_{};
     ArmView* arm_ = nullptr;
