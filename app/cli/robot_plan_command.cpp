@@ -51,7 +51,8 @@ options:
   --rate HZ               servo rate: 125 (CB3, default) or 500 (e-Series)
   --lookahead S           servoj lookahead time of the simulated arm, 0.03..0.2 (default 0.03)
   --gain G                servoj gain, 100..2000 (default 300)
-  --horizon N             MPC horizon in servo periods, 1..50 (default 10)
+  --horizon N             MPC horizon in servo periods, 1..50 (default: at least 10 and 40 ms,
+                          10 at 125 Hz, 20 at 500 Hz)
   --keyboard FILE         keyboard calibration (duet-keyboard JSON; default: the built-in one,
                           reference pose 0, -1.9, 1.9, -1.57, -1.5708, 0 rad)
   --urdf FILE             the arm (default: the bundled UR5)
@@ -156,7 +157,8 @@ int robot_plan(std::span<char* const> argv) {
     settings.period = rate == "125" ? 0.008 : 0.002;
     settings.servo.lookahead_time = args.number_or("--lookahead", 0.03, 0.03, 0.2);
     settings.servo.gain = args.number_or("--gain", 300, 100, 2000);
-    settings.horizon = static_cast<int>(args.number_or("--horizon", 10, 1, 50));
+    settings.horizon = static_cast<int>(
+        args.number_or("--horizon", robot::default_horizon(settings.period), 1, 50));
 
     const robot::TakeCues take = robot::read_take_cues(take_path);
     const std::filesystem::path urdf = args.value("--urdf")

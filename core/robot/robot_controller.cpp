@@ -1,10 +1,25 @@
 #include "robot/robot_controller.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace duet::robot {
 
+int default_horizon(double period) noexcept {
+    constexpr double preview = 0.04; // s
+    if (!(period > 0.0) || !std::isfinite(period))
+        return 10;
+    return std::max(10, static_cast<int>(std::ceil(preview / period - 1e-9)));
+}
+
 namespace {
+
+ControllerSettings resolved(ControllerSettings s) {
+    if (s.horizon <= 0)
+        s.horizon = default_horizon(s.period);
+    return s;
+}
 
 SafetyLimits limits_for(const RobotModel& model, const Keyboard& keyboard,
                         const ControllerSettings& s) {
@@ -50,12 +65,13 @@ Joints chord_hover_pose(Kinematics& kinematics, const Keyboard& keyboard, music:
 RobotController::RobotController(const RobotModel& model, const Keyboard& keyboard,
                                  const ControllerSettings& settings, const Joints& start,
                                  music::Chord start_chord)
-    : settings_(settings), profile_(settings.oscillator), kinematics_(model, ik_for(settings)),
-      planner_(keyboard, profile_, settings.stroke, timing_for(model, keyboard, settings),
+    : settings_(resolved(settings)), profile_(settings_.oscillator),
+      kinematics_(model, ik_for(settings_)),
+      planner_(keyboard, profile_, settings_.stroke, timing_for(model, keyboard, settings_),
                start_chord),
-      mpc_(model, mpc_for(limits_for(model, keyboard, settings), settings)),
-      limiter_(model, limits_for(model, keyboard, settings), start),
-      references_(static_cast<std::size_t>(settings.horizon)) {
+      mpc_(model, mpc_for(limits_for(model, keyboard, settings_), settings_)),
+      limiter_(model, limits_for(model, keyboard, settings_), start),
+      references_(static_cast<std::size_t>(settings_.horizon)) {
     settings_.stroke_lead = planner_.timing().stroke_lead;
 }
 

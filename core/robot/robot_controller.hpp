@@ -19,7 +19,8 @@ struct ControllerSettings {
     StrokeSettings stroke;
     MatsuokaParameters oscillator;
     SwitchLimits switching;
-    int horizon = 10;                            ///< MPC steps of one period each
+    /// MPC steps of one period each; 0: default_horizon(period)
+    int horizon = 0;
     double tracking_weight = 1.0;                ///< MPC w1
     double effort_weight = 1e-10;                ///< MPC w2
     double acceleration_weight = 1e-10;          ///< MPC w3
@@ -34,6 +35,11 @@ struct ControllerSettings {
     /// The limiter's limits; nullopt: rehearsal_limits() for the keyboard at `period`.
     std::optional<SafetyLimits> limits;
 };
+
+/// The MPC's horizon for a control period: at least 10 steps and 40 ms ahead (10 at 125 Hz, 20 at
+/// 500 Hz). Ten steps of 2 ms preview too little of a fast chord switch: the hand lagged it by
+/// 8 mm and overshot by 3 mm, and a stroke right after such a switch tripped the limiter's box.
+int default_horizon(double period) noexcept;
 
 /// What one control cycle did.
 struct CycleReport {
