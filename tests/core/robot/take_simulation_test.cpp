@@ -123,6 +123,30 @@ TEST(TakeSimulation, LongestSwitchesAtTheShortestLeadStayOnTimeAt500Hz) {
     EXPECT_EQ(std::abs(sim.strokes[2].plan.move.keys), 6);
 }
 
+TEST(TakeSimulation, AFastSwitchBorrowingFromTheStrokeBeforeSoundsAt500Hz) {
+    // The LSTM's Jingle Bells, bars 9-11 (the steady render, lead 0.970 s): Am, Am 0.625 s later,
+    // then F 1.125 s after that. The F's window from the Am stroke's end is shorter than a 5-key
+    // switch at its quickest, so the move borrows from the Am stroke and runs at the limits. With
+    // ten 2 ms steps of preview the hand lagged it, overshot F, and the F stroke tripped the
+    // limiter's box; the default horizon at 500 Hz (20 steps, 40 ms) follows it.
+    test::LimiterWorld world;
+    ControllerSettings s;
+    s.period = 0.002;
+    s.stroke_lead = RobotController::measure_stroke_lead(world.model, world.keyboard, s);
+    Take take;
+    const std::pair<Chord, double> strokes[] = {
+        {Chord::F, 2.0}, {Chord::Am, 3.375}, {Chord::Am, 4.0}, {Chord::F, 5.125}, {Chord::F, 6.0}};
+    for (const auto& [chord, t] : strokes) {
+        take.cues.push_back({t - 0.97, {chord, t}});
+        take.chord_onsets.push_back(t);
+    }
+    const TakeSimulation sim = simulate_take(world.model, world.keyboard, take.cues, s);
+    expect_played(take, sim, "Am Am F at 500 Hz");
+    ASSERT_EQ(sim.strokes.size(), 5u);
+    EXPECT_EQ(std::abs(sim.strokes[3].plan.move.keys), 5);
+    EXPECT_GT(sim.strokes[3].plan.move.zeta, 0.0); // it borrows from the Am stroke
+}
+
 TEST(TakeSimulation, ShortLeadMakesStrokesLateButNeverUnsafe) {
     // Cued only 0.1 s ahead, no stroke can sound in time (its own lead is about 0.3 s): every one
     // is planned late, sounds late by about the difference, and nothing breaks a limit.
