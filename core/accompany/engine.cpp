@@ -171,8 +171,7 @@ void Engine::merge_retimes(std::int64_t start) noexcept {
         while (cue < cue_count_ && cue_out_[cue].frame <= frame && n < cue_scratch_.size())
             cue_scratch_[n++] = cue_out_[cue++];
         const std::size_t written = midi::cue_lead::write_retime(
-            p.retime, frame, p.channel,
-            std::span<midi::MidiEvent>(cue_scratch_).subspan(n));
+            p.retime, frame, p.channel, std::span<midi::MidiEvent>(cue_scratch_).subspan(n));
         if (written == 0) {
             ++retimes_dropped_;
             continue;

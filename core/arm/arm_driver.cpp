@@ -343,10 +343,9 @@ robot::ControllerSettings ArmDriver::networked_settings(double period) const {
 void ArmDriver::take_cue(robot::RobotController* controller, const PostedCue& cue,
                          double t) noexcept {
     if (std::isfinite(cue.retimes)) {
-        const robot::RetimeResult r =
-            controller != nullptr
-                ? controller->retime(cue.retimes, cue.cue.sound_time, t)
-                : robot::RetimeResult::unknown;
+        const robot::RetimeResult r = controller != nullptr
+                                          ? controller->retime(cue.retimes, cue.cue.sound_time, t)
+                                          : robot::RetimeResult::unknown;
         const bool moved =
             r == robot::RetimeResult::moved || r == robot::RetimeResult::moved_partly;
         (moved ? retimes_ : retimes_refused_).fetch_add(1, std::memory_order_relaxed);

@@ -275,8 +275,8 @@ private:
     std::atomic<double> period_{0.0};
     std::atomic<double> controller_offset_{0.0};
     std::atomic<std::uint64_t> connections_{0}, failed_connections_{0}, cues_taken_{0},
-        cues_dropped_{0}, cycles_{0}, targets_sent_{0}, keys_dropped_{0}, keys_late_{0}, retimes_{0},
-        retimes_refused_{0};
+        cues_dropped_{0}, cycles_{0}, targets_sent_{0}, keys_dropped_{0}, keys_late_{0},
+        retimes_{0}, retimes_refused_{0};
 
     mutable std::mutex mutex_; // guards message_, address_, on_change_
     std::string message_;

@@ -63,7 +63,8 @@ RetimeResult MotionPlanner::retime(double intended, double sound_time,
         const PlannedStroke old = stroke(i);
         const bool moving = old.move.keys != 0 && old.move_start < frozen_until;
         Cue cue{old.chord, i == first ? sound_time : old.intended};
-        PlannedStroke fresh = plan(cue, std::max(old.arrival, frozen_until), moving ? &old : nullptr);
+        PlannedStroke fresh =
+            plan(cue, std::max(old.arrival, frozen_until), moving ? &old : nullptr);
         fresh.arrival = old.arrival;
         if (i == first && fresh.late)
             result = RetimeResult::moved_partly;

@@ -80,8 +80,7 @@ bool RobotController::cue(const Cue& cue, double now) noexcept {
 }
 
 RetimeResult RobotController::retime(double intended, double sound_time, double now) noexcept {
-    return planner_.retime(intended, sound_time,
-                           now + (settings_.horizon + 1) * settings_.period);
+    return planner_.retime(intended, sound_time, now + (settings_.horizon + 1) * settings_.period);
 }
 
 const Joints& RobotController::cycle(double now) noexcept {

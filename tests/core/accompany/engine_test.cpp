@@ -323,9 +323,10 @@ TEST(Engine, AStrokeCuedAheadIsRetimedTowardsTheBeatAsTheHumanSlows) {
     for (std::size_t i = 0; i < cued.size(); ++i)
         EXPECT_EQ(struck[i], cued[i] + 48000);
     // Bar 4's stroke: committed towards 7.0 s, retimed towards 7.4 s.
-    const auto bar_4 = std::min_element(cued.begin(), cued.end(), [](std::int64_t a, std::int64_t b) {
-        return std::abs(a / kRate + 1.0 - 7.4) < std::abs(b / kRate + 1.0 - 7.4);
-    });
+    const auto bar_4 =
+        std::min_element(cued.begin(), cued.end(), [](std::int64_t a, std::int64_t b) {
+            return std::abs(a / kRate + 1.0 - 7.4) < std::abs(b / kRate + 1.0 - 7.4);
+        });
     const std::size_t i = static_cast<std::size_t>(bar_4 - cued.begin());
     const double committed = static_cast<double>(struck[i]) / kRate;
     EXPECT_GT(7.4 - committed, 0.02) << "committed " << committed << " s";
