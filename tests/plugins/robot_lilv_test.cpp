@@ -130,6 +130,13 @@ public:
             all.insert(all.end(), p.begin(), p.end());
         return all;
     }
+    /// The frame of the hand's first note-on so far, if any.
+    std::optional<std::uint64_t> first_note_on() const {
+        for (const Key& k : keys())
+            if ((k.bytes[0] & 0xF0) == 0x90 && k.bytes[2] > 0)
+                return k.frame;
+        return std::nullopt;
+    }
     std::set<int> pitch_classes_struck() const {
         std::set<int> pcs;
         for (const Key& k : keys())
@@ -196,12 +203,9 @@ TEST(RobotPlugin, TheSimulatedArmStrikesEachCuedChordOnKeysOut) {
     // Each note sounds about cue_lead after its cue, on the host's clock (loosely: the host's
     // periods and the arm's control thread are paced by the same wall clock, on a shared
     // machine).
-    const auto keys = rt.keys();
-    const auto first = std::find_if(keys.begin(), keys.end(),
-                                    [](const auto& k) { return (k.bytes[0] & 0xF0) == 0x90; });
-    ASSERT_NE(first, keys.end());
-    EXPECT_NEAR((static_cast<double>(first->frame) - static_cast<double>(cued)) / rate, lead + 0.2,
-                0.25);
+    const std::optional<std::uint64_t> first = rt.first_note_on();
+    ASSERT_TRUE(first);
+    EXPECT_NEAR((static_cast<double>(*first) - static_cast<double>(cued)) / rate, lead + 0.2, 0.25);
     EXPECT_EQ(rt.out(symbols::cues), 1.0f);
     EXPECT_EQ(rt.out(symbols::late_cues), 0.0f);
     // Each note-on is released again.
@@ -224,13 +228,11 @@ TEST(RobotPlugin, TheSimulatedArmKeepsTheHostsClock) {
     const std::uint64_t cued = rt.cue({65, 69, 72}); // F A C
     ASSERT_TRUE(rt.run_until([&] { return rt.pitch_classes_struck().size() == 3; }))
         << rt.counters();
-    const auto keys = rt.keys();
-    const auto first = std::find_if(keys.begin(), keys.end(),
-                                    [](const auto& k) { return (k.bytes[0] & 0xF0) == 0x90; });
-    ASSERT_NE(first, keys.end());
+    const std::optional<std::uint64_t> first = rt.first_note_on();
+    ASSERT_TRUE(first);
     // The planner aims the stroke at the cue's time; the simulated hand's contact is within a
     // fraction of a millisecond of it (the wall clock, at half speed, would halve the frames).
-    EXPECT_NEAR((static_cast<double>(first->frame) - static_cast<double>(cued)) / rate, lead + 0.2,
+    EXPECT_NEAR((static_cast<double>(*first) - static_cast<double>(cued)) / rate, lead + 0.2,
                 0.002);
     EXPECT_EQ(rt.out(symbols::late_keys), 0.0f);
     EXPECT_EQ(rt.host.allocations(), 0u);
@@ -250,12 +252,10 @@ TEST(RobotPlugin, ASkippedCycleMovesTheSimulatedArmsClockOnWithTheHosts) {
     rt.host.skip(8 * period); // 43 ms the plugin never ran, the hand on its way
     ASSERT_TRUE(rt.run_until([&] { return rt.pitch_classes_struck().size() == 3; }))
         << rt.counters();
-    const auto keys = rt.keys();
-    const auto first = std::find_if(keys.begin(), keys.end(),
-                                    [](const auto& k) { return (k.bytes[0] & 0xF0) == 0x90; });
-    ASSERT_NE(first, keys.end());
+    const std::optional<std::uint64_t> first = rt.first_note_on();
+    ASSERT_TRUE(first);
     // Counting only the frames it ran, the arm would strike 8 periods (43 ms) late.
-    EXPECT_NEAR((static_cast<double>(first->frame) - static_cast<double>(cued)) / rate, lead + 0.2,
+    EXPECT_NEAR((static_cast<double>(*first) - static_cast<double>(cued)) / rate, lead + 0.2,
                 0.002);
     EXPECT_EQ(rt.host.allocations(), 0u);
 }
@@ -281,14 +281,11 @@ TEST(RobotPlugin, ARetimeMovesTheStrokeItNames) {
                                std::array<std::uint8_t, 3>{e.bytes[0], e.bytes[1], e.bytes[2]});
         ASSERT_TRUE(rt.run_until([&] { return rt.pitch_classes_struck().size() == 3; }))
             << rt.counters();
-        const auto keys = rt.keys();
-        const auto first = std::find_if(keys.begin(), keys.end(),
-                                        [](const auto& k) { return (k.bytes[0] & 0xF0) == 0x90; });
-        ASSERT_NE(first, keys.end());
+        const std::optional<std::uint64_t> first = rt.first_note_on();
+        ASSERT_TRUE(first);
         // Within the simulated contact's fraction of a millisecond and the retime's rounding to
         // whole milliseconds.
-        EXPECT_NEAR(static_cast<double>(first->frame) / rate, due + shift, 0.0025)
-            << "shift " << shift;
+        EXPECT_NEAR(static_cast<double>(*first) / rate, due + shift, 0.0025) << "shift " << shift;
         EXPECT_EQ(rt.out(symbols::late_keys), 0.0f);
         EXPECT_EQ(rt.host.allocations(), 0u);
     }
@@ -305,13 +302,11 @@ TEST(RobotPlugin, ACueStreamsOwnLeadDecidesWhenItsChordSounds) {
     const int carried = static_cast<int>(std::ceil(1000.0 * (lead + 0.3)));
     const std::uint64_t cued = rt.cue({67, 71, 74}, carried); // G B D
     ASSERT_TRUE(rt.run_until([&] { return rt.pitch_classes_struck().size() == 3; }));
-    const auto keys = rt.keys();
-    const auto first = std::find_if(keys.begin(), keys.end(),
-                                    [](const auto& k) { return (k.bytes[0] & 0xF0) == 0x90; });
-    ASSERT_NE(first, keys.end());
+    const std::optional<std::uint64_t> first = rt.first_note_on();
+    ASSERT_TRUE(first);
     // Loosely, as above: the host's periods and the arm's thread share a loaded machine's clock.
-    EXPECT_NEAR((static_cast<double>(first->frame) - static_cast<double>(cued)) / rate,
-                carried / 1000.0, 0.25);
+    EXPECT_NEAR((static_cast<double>(*first) - static_cast<double>(cued)) / rate, carried / 1000.0,
+                0.25);
     EXPECT_EQ(rt.out(symbols::late_cues), 0.0f);
     rt.run_for(1.0);
     rt.cue({60, 64, 67}, 100); // 0.1 s: far less than the arm needs
