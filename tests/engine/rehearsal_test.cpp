@@ -2,11 +2,13 @@
 // chords on the synth's input and meter values; a session captured, saved, loaded into a fresh
 // rehearsal and captured again is the same; a session that cannot open leaves nothing behind;
 // the server going away is noticed.
+#include "../plugins/clean_takes.hpp"
 #include "engine/demo.hpp"
 #include "engine/rehearsal.hpp"
 #include "engine/take.hpp"
 #include "engine_fixture.hpp"
 #include "host/host_error.hpp"
+#include "robot.lv2/robot_uris.hpp"
 #include "support/eventually.hpp"
 
 #include <algorithm>
@@ -14,6 +16,7 @@
 #include <filesystem>
 #include <memory>
 #include <ostream>
+#include <string>
 
 #include <unistd.h>
 
@@ -71,38 +74,60 @@ TEST_F(RehearsalTest, OpensTheDemoWithItsClientsAndDefaultConnections) {
 }
 
 TEST_F(RehearsalTest, TheDemoPlaysChordsIntoTheSynthAndTheMeterMeasures) {
-    Rehearsal rehearsal(demo(), options());
-    TakeRecorder recorder(rehearsal);
-    ASSERT_TRUE(eventually([&] { return recorder.connected(); }));
-    ASSERT_TRUE(eventually([&] {
-        return rehearsal.accompanist()->pending_control_changes() == 0 &&
-               rehearsal.meter()->pending_control_changes() == 0;
-    }));
-    const jack_nframes_t start = rehearsal.start_player(0.5);
-    // Three bars measured: the chords of bars 2 to 4 met the melody's downbeats.
-    ASSERT_TRUE(
-        eventually([&] { return rehearsal.meter()->control("bars_measured") >= 3.0f; }, 60s));
-    EXPECT_GE(rehearsal.synth()->events(), 9u); // three triads struck, at least
-    EXPECT_GT(rehearsal.synth()->audible_periods(), 0u);
-    const auto meter = Rehearsal::outputs(*rehearsal.meter());
-    const auto valid = static_cast<unsigned>(meter.at("valid"));
-    EXPECT_TRUE(valid & 1u << 2) << "no synchronisation index";
-    EXPECT_GT(meter.at("si"), 0.9f);
-    EXPECT_LT(meter.at("mean_abs_tg"), 0.1f);
+    // The first chord's time holds to the frame only in a take without an xrun or a late key (a
+    // skipped cycle moves the player's notes against the arm's keys): a take that had either
+    // measures the machine's load, and the demo is opened and played again while the budget
+    // lasts.
+    const duet::test::CleanTakeBudget budget;
+    std::string why;
+    for (int played = 0; budget.another(played); ++played) {
+        Rehearsal rehearsal(demo(), options());
+        TakeRecorder recorder(rehearsal);
+        ASSERT_TRUE(eventually([&] { return recorder.connected(); }));
+        ASSERT_TRUE(eventually([&] {
+            return rehearsal.accompanist()->pending_control_changes() == 0 &&
+                   rehearsal.meter()->pending_control_changes() == 0;
+        }));
+        const std::size_t xruns = rehearsal.player()->client().xruns();
+        const jack_nframes_t start = rehearsal.start_player(0.5);
+        // Three bars measured: the chords of bars 2 to 4 met the melody's downbeats.
+        ASSERT_TRUE(
+            eventually([&] { return rehearsal.meter()->control("bars_measured") >= 3.0f; }, 60s));
+        const RecordedTake take = recorder.take(start);
+        const std::size_t more_xruns = rehearsal.player()->client().xruns() - xruns;
+        const float late_keys = rehearsal.robot()
+                                    ? rehearsal.robot()->control(plugins::robot::symbols::late_keys)
+                                    : 0.0f;
+        if (more_xruns > 0 || late_keys > 0.0f) {
+            why += "take " + std::to_string(played + 1) + ": " + std::to_string(more_xruns) +
+                   " xruns, " + std::to_string(static_cast<int>(late_keys)) + " late keys\n";
+            continue;
+        }
+        RecordProperty("takes_played_again", played);
+        EXPECT_GE(rehearsal.synth()->events(), 9u); // three triads struck, at least
+        EXPECT_GT(rehearsal.synth()->audible_periods(), 0u);
+        const auto meter = Rehearsal::outputs(*rehearsal.meter());
+        const auto valid = static_cast<unsigned>(meter.at("valid"));
+        EXPECT_TRUE(valid & 1u << 2) << "no synchronisation index";
+        EXPECT_GT(meter.at("si"), 0.9f);
+        EXPECT_LT(meter.at("mean_abs_tg"), 0.1f);
 
-    const RecordedTake take = recorder.take(start);
-    ASSERT_GE(take.chords.size(), 9u);
-    // The meter's own per-bar messages reached the take: as many bars measured as it counts.
-    std::size_t measured = 0;
-    for (const auto& bar : take.meter_bars)
-        measured += bar.time_gap ? 1 : 0;
-    EXPECT_GE(measured, 3u);
-    EXPECT_EQ(static_cast<float>(measured), take.meter.at("bars_measured"));
-    // The first chord sounds on bar 2's line: a bar (four beats at 100 BPM) after the first note.
-    EXPECT_NEAR(take.chords.front().on - take.melody.front().on, 2.4, 0.05);
-    const TakeFiles files = write_take(take, dir);
-    EXPECT_TRUE(std::filesystem::is_regular_file(files.midi));
-    EXPECT_TRUE(std::filesystem::is_regular_file(files.json));
+        ASSERT_GE(take.chords.size(), 9u);
+        // The meter's own per-bar messages reached the take: as many bars measured as it counts.
+        std::size_t measured = 0;
+        for (const auto& bar : take.meter_bars)
+            measured += bar.time_gap ? 1 : 0;
+        EXPECT_GE(measured, 3u);
+        EXPECT_EQ(static_cast<float>(measured), take.meter.at("bars_measured"));
+        // The first chord sounds on bar 2's line: a bar (four beats at 100 BPM) after the first
+        // note.
+        EXPECT_NEAR(take.chords.front().on - take.melody.front().on, 2.4, 0.05);
+        const TakeFiles files = write_take(take, dir);
+        EXPECT_TRUE(std::filesystem::is_regular_file(files.midi));
+        EXPECT_TRUE(std::filesystem::is_regular_file(files.json));
+        return;
+    }
+    ADD_FAILURE() << "no take without an xrun or a late key within the budget:\n" << why;
 }
 
 TEST_F(RehearsalTest, ASessionCapturedSavedAndLoadedCapturesTheSame) {
