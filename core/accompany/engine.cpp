@@ -170,8 +170,13 @@ void Engine::merge_retimes(std::int64_t start) noexcept {
         const auto frame = static_cast<std::uint32_t>(std::max<std::int64_t>(p.frame - start, 0));
         while (cue < cue_count_ && cue_out_[cue].frame <= frame && n < cue_scratch_.size())
             cue_scratch_[n++] = cue_out_[cue++];
-        const std::size_t written = midi::cue_lead::write_retime(
-            p.retime, frame, p.channel, std::span<midi::MidiEvent>(cue_scratch_).subspan(n));
+        // Room for the retime and every cue event still to come: a cue is never dropped for one.
+        const std::size_t room = cue_scratch_.size() - n - (cue_count_ - cue);
+        const std::size_t written =
+            room < midi::cue_lead::retime_events
+                ? 0
+                : midi::cue_lead::write_retime(p.retime, frame, p.channel,
+                                               std::span<midi::MidiEvent>(cue_scratch_).subspan(n));
         if (written == 0) {
             ++retimes_dropped_;
             continue;
@@ -594,8 +599,9 @@ void Engine::commit_stroke(std::size_t index, std::int64_t frame) noexcept {
         chord_stream_.schedule_note(sound, sound + interval - gap, channel, key, next_.velocity);
         cue_stream_.schedule_note(frame, frame + interval - gap, channel, key, next_.velocity);
     }
-    // Cued ahead, it may be retimed until it sounds.
-    if (lead > 0) {
+    // Cued ahead, it may be retimed until it sounds (at the bar line the chord sounds `lead` after
+    // its beat by design: nothing to retime).
+    if (lead > 0 && settings_.decision == DecisionMode::anticipate) {
         if (cued_count_ == cued_.size()) { // the oldest has sounded long since
             std::copy(cued_.begin() + 1, cued_.end(), cued_.begin());
             --cued_count_;

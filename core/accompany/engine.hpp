@@ -78,12 +78,12 @@ struct Status {
 /// is committed is heard with it; with a downbeat window the downbeat stroke waits up to that long
 /// for the human's downbeat note, and its chord then fits it. A bar whose previous bar was silent
 /// rests; a silence longer than phrase_end_bars ends the phrase (everything is released) and the
-/// next note-on starts a new one. A stroke committed `lead` ahead keeps its chord, but its time is
-/// the tracker's to the end: after each of the human's onsets, every stroke cued and not yet
-/// sounding whose beat the tracker now puts elsewhere (by a millisecond or more) is retimed on
-/// the cue output (midi::cue_lead::Retime), so the arm, which needs the chord a long lead ahead but
-/// its time only its stroke's lead ahead, strikes on the beat as it is heard. `chords` keeps the
-/// committed times.
+/// next note-on starts a new one. Anticipating, a stroke committed `lead` ahead keeps its chord,
+/// but its time is the tracker's to the end: after each of the human's onsets, every stroke cued
+/// and not yet sounding whose beat the tracker now puts elsewhere (by a millisecond or more) is
+/// retimed on the cue output (midi::cue_lead::Retime), so the arm, which needs the chord a long
+/// lead ahead but its time only its stroke's lead ahead, strikes on the beat as it is heard.
+/// `chords` keeps the committed times.
 ///
 /// Real time: the constructor allocates everything; process(), set_settings() and panic() do not
 /// allocate, lock or throw.

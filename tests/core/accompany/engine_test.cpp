@@ -332,6 +332,14 @@ TEST(Engine, AStrokeCuedAheadIsRetimedTowardsTheBeatAsTheHumanSlows) {
     EXPECT_GT(7.4 - committed, 0.02) << "committed " << committed << " s";
     EXPECT_LT(std::abs(promised[i] - 7.4), 0.5 * std::abs(committed - 7.4))
         << "committed " << committed << " s, retimed to " << promised[i] << " s";
+
+    // At the bar line the chord sounds `lead` after its beat by design: nothing is retimed.
+    s.decision = DecisionMode::at_bar_line;
+    Engine at_line(kRate, s, nullptr);
+    const auto paper = perform(at_line, note_events(notes, kRate), frame(16.0));
+    EXPECT_FALSE(stroke_frames(paper.cues).empty());
+    EXPECT_TRUE(paper.retimes.empty());
+    EXPECT_EQ(at_line.retimes(), 0u);
 }
 
 } // namespace
