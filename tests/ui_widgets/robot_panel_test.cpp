@@ -123,6 +123,17 @@ TEST_F(RobotPanelTest, ShowsTheLateKeys) {
     EXPECT_TRUE(panel.late_keys_label()->styleSheet().contains("color"));
 }
 
+// The strokes the arm moved to a retimed time, and the retimes too late for theirs.
+TEST_F(RobotPanelTest, ShowsTheRetimes) {
+    robot.write(robot_plugin::symbols::retimes, 12.0f);
+    robot.write(robot_plugin::symbols::late_retimes, 3.0f);
+    panel.refresh();
+    EXPECT_EQ(panel.retimes_label()->text(), "12 moved, 3 too late");
+    robot.write(robot_plugin::symbols::retimes, 13.0f);
+    panel.refresh();
+    EXPECT_EQ(panel.retimes_label()->text(), "13 moved, 3 too late");
+}
+
 // The host offers the MIDI outputs a real piano may be on; the one the session names stays
 // offered when it is absent, and a choice is reported.
 TEST_F(RobotPanelTest, OffersThePianosMidiOutput) {
