@@ -139,24 +139,29 @@ void Engine::process(std::uint32_t frames, std::span<const midi::MidiEvent> inpu
 void Engine::retime_cued(std::int64_t frame) noexcept {
     const double now = seconds(frame);
     std::size_t kept = 0;
-    for (std::size_t i = 0; i < cued_count_; ++i) {
-        CuedStroke c = cued_[i];
-        if (!(c.promised > now))
-            continue; // it sounds (or sounded) already
-        const double target = std::max(tracker_.time_of(c.beats), now);
-        if (std::abs(target - c.promised) >= kRetimeStep) {
-            if (pending_retime_count_ < pending_retimes_.size()) {
-                pending_retimes_[pending_retime_count_++] = {
-                    frame, c.channel, {c.promised - now, target - now}};
-                // What the reader will take it for: whole milliseconds from here.
-                c.promised = now + std::round((target - now) * 1000.0) / 1000.0;
-            } else {
-                ++retimes_dropped_;
-            }
-        }
-        cued_[kept++] = c;
-    }
+    for (std::size_t i = 0; i < cued_count_; ++i)
+        if (cued_[i].promised > now) // else it sounds (or sounded) already
+            cued_[kept++] = cued_[i];
     cued_count_ = kept;
+    // Strokes moving later go newest first, those moving earlier oldest first, so that no stroke
+    // is moved onto the time by which a later retime of this onset names another.
+    const auto retime = [&](CuedStroke& c, bool later) {
+        const double target = std::max(tracker_.time_of(c.beats), now);
+        if (!(std::abs(target - c.promised) >= kRetimeStep) || (target > c.promised) != later)
+            return;
+        if (pending_retime_count_ == pending_retimes_.size()) {
+            ++retimes_dropped_;
+            return;
+        }
+        pending_retimes_[pending_retime_count_++] = {
+            frame, c.channel, {c.promised - now, target - now}, c.beats, c.promised};
+        // What the reader will take it for: whole milliseconds from here.
+        c.promised = now + std::round((target - now) * 1000.0) / 1000.0;
+    };
+    for (std::size_t i = cued_count_; i > 0; --i)
+        retime(cued_[i - 1], true);
+    for (std::size_t i = 0; i < cued_count_; ++i)
+        retime(cued_[i], false);
 }
 
 void Engine::merge_retimes(std::int64_t start) noexcept {
@@ -178,6 +183,10 @@ void Engine::merge_retimes(std::int64_t start) noexcept {
                 : midi::cue_lead::write_retime(p.retime, frame, p.channel,
                                                std::span<midi::MidiEvent>(cue_scratch_).subspan(n));
         if (written == 0) {
+            // Not sent: the stroke keeps the time the cue stream gave it last.
+            for (std::size_t i = 0; i < cued_count_; ++i)
+                if (cued_[i].beats == p.beats)
+                    cued_[i].promised = p.promised;
             ++retimes_dropped_;
             continue;
         }

@@ -82,7 +82,8 @@ struct Status {
 /// but its time is the tracker's to the end: after each of the human's onsets, every stroke cued
 /// and not yet sounding whose beat the tracker now puts elsewhere (by a millisecond or more) is
 /// retimed on the cue output (midi::cue_lead::Retime), so the arm, which needs the chord a long
-/// lead ahead but its time only its stroke's lead ahead, strikes on the beat as it is heard.
+/// lead ahead but its time only its stroke's lead and its controller's preview ahead (0.38 s at
+/// 125 Hz), strikes on the beat as it is heard.
 /// `chords` keeps the committed times.
 ///
 /// Real time: the constructor allocates everything; process(), set_settings() and panic() do not
@@ -167,6 +168,8 @@ private:
         std::int64_t frame = 0;
         std::uint8_t channel = 0;
         midi::cue_lead::Retime retime;
+        double beats = 0.0;    ///< the stroke's score position
+        double promised = 0.0; ///< its time before the retime, s
     };
     static constexpr std::size_t kMaxRetimesPerPeriod = 32;
 

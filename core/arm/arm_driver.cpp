@@ -240,7 +240,7 @@ bool ArmDriver::post_cue(const robot::Cue& cue, double arrival) noexcept {
 bool ArmDriver::post_retime(double intended, double sound_time, double arrival) noexcept {
     if (cues_.try_push({robot::Cue{music::Chord::C, sound_time}, arrival, intended}))
         return true;
-    retimes_refused_.fetch_add(1, std::memory_order_relaxed);
+    retimes_unknown_.fetch_add(1, std::memory_order_relaxed);
     return false;
 }
 
@@ -269,6 +269,7 @@ ArmStatus ArmDriver::status() const noexcept {
     s.keys_late = keys_late_.load();
     s.retimes = retimes_.load();
     s.retimes_refused = retimes_refused_.load();
+    s.retimes_unknown = retimes_unknown_.load();
     return s;
 }
 
@@ -348,7 +349,10 @@ void ArmDriver::take_cue(robot::RobotController* controller, const PostedCue& cu
                                           : robot::RetimeResult::unknown;
         const bool moved =
             r == robot::RetimeResult::moved || r == robot::RetimeResult::moved_partly;
-        (moved ? retimes_ : retimes_refused_).fetch_add(1, std::memory_order_relaxed);
+        (moved                                ? retimes_
+         : r == robot::RetimeResult::too_late ? retimes_refused_
+                                              : retimes_unknown_)
+            .fetch_add(1, std::memory_order_relaxed);
         return;
     }
     if (controller != nullptr && controller->cue(cue.cue, t))

@@ -82,10 +82,12 @@ struct ArmStatus {
     /// Key events popped after the period they were due in, on the host's clock: the control
     /// thread computed them too late for it (a loaded machine), and they went out a period late.
     std::uint64_t keys_late = 0;
-    /// Retimes that moved their stroke (wholly or as far as its move allowed), and those that came
-    /// too late for it or named no planned stroke (the stroke kept its time).
+    /// Retimes that moved their stroke (wholly or as far as its move allowed), those that came
+    /// too late for it (the stroke kept its time), and those that named no planned stroke (its
+    /// cue was refused, or the ring was full).
     std::uint64_t retimes = 0;
     std::uint64_t retimes_refused = 0;
+    std::uint64_t retimes_unknown = 0;
 };
 
 /// A cue on its way to the control thread, with the time it arrived (now()'s clock; −∞: at once).
@@ -276,7 +278,7 @@ private:
     std::atomic<double> controller_offset_{0.0};
     std::atomic<std::uint64_t> connections_{0}, failed_connections_{0}, cues_taken_{0},
         cues_dropped_{0}, cycles_{0}, targets_sent_{0}, keys_dropped_{0}, keys_late_{0},
-        retimes_{0}, retimes_refused_{0};
+        retimes_{0}, retimes_refused_{0}, retimes_unknown_{0};
 
     mutable std::mutex mutex_; // guards message_, address_, on_change_
     std::string message_;

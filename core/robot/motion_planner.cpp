@@ -43,9 +43,16 @@ RetimeResult MotionPlanner::retime(double intended, double sound_time,
                                    double frozen_until) noexcept {
     if (!std::isfinite(intended) || !std::isfinite(sound_time) || !std::isfinite(frozen_until))
         return RetimeResult::unknown;
-    std::size_t first = 0;
-    while (first < count_ && !(std::abs(stroke(first).intended - intended) <= kRetimeMatch))
-        ++first;
+    // The stroke due nearest that time, within kRetimeMatch.
+    std::size_t first = count_;
+    double nearest = kRetimeMatch;
+    for (std::size_t i = 0; i < count_; ++i) {
+        const double off = std::abs(stroke(i).intended - intended);
+        if (off <= nearest) {
+            nearest = off;
+            first = i;
+        }
+    }
     if (first == count_)
         return RetimeResult::unknown;
     if (stroke(first).start < frozen_until)
@@ -106,7 +113,11 @@ PlannedStroke MotionPlanner::plan(const Cue& cue, double now,
         double move_start = now;
         if (any_ && last_.end > now) {
             // The last stroke is still to come or under way: the move may borrow from it.
-            move = plan_switch(keys, d, duration, release_, start - last_.start, timing_.switching);
+            // Filling the gap after it, the move ends up to arrive_early before the stroke.
+            const double gap = start - last_.start - duration;
+            const double early = std::clamp(gap - needed, 0.0, timing_.arrive_early);
+            move = plan_switch(keys, d, duration, release_, start - last_.start - early,
+                               timing_.switching);
             move_start = last_.start + move.start;
             if (move_start < now) { // too early: the cue came after that moment
                 move = ChordSwitch{};

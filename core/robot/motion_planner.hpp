@@ -75,13 +75,16 @@ public:
     /// or the cue's time is not finite (the cue is dropped).
     bool cue(const Cue& cue, double now) noexcept;
 
-    /// A new sound time for the stroke that was to sound at `intended` (within kRetimeMatch): it
-    /// is planned again from there, and the strokes after it with it, as if their cues had come
-    /// with those times. Nothing before `frozen_until` changes (the reference the controller has
-    /// already looked at): a stroke starting before it keeps its time, a move under way its
-    /// course, and the stroke then starts no earlier than that move ends.
+    /// A new sound time for the stroke that was to sound at `intended` (the nearest within
+    /// kRetimeMatch): it is planned again from there, and the strokes after it with it, as if
+    /// their cues had come with those times. Nothing before `frozen_until` changes (the reference
+    /// the controller has already looked at): a stroke starting before it keeps its time, a move
+    /// under way its course, and the stroke then starts no earlier than that move ends.
     RetimeResult retime(double intended, double sound_time, double frozen_until) noexcept;
-    static constexpr double kRetimeMatch = 0.002; ///< s: a retime names its stroke's time so
+    /// s: a retime names the stroke due nearest its time, within this (the two times are reckoned
+    /// in different periods: a steady clock's wake-up and a period's length may move them apart;
+    /// strokes are a sixteenth, 75 ms or more, apart).
+    static constexpr double kRetimeMatch = 0.02;
 
     /// The hand's reference pose at time t (base frame). Times at or after the last call to
     /// forget_before() only.

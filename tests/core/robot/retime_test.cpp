@@ -33,11 +33,21 @@ TEST(Retime, ALaterTimeMovesTheStrokeLater) {
     EXPECT_NEAR(p.planner.stroke(0).start, 2.05 - 0.255, 1e-12);
     EXPECT_NEAR(p.planner.stroke(0).intended, 2.05, 1e-12);
     EXPECT_FALSE(p.planner.stroke(0).late);
-    // Named by its new time from now on; a time 2 ms off still names it, 3 ms off does not.
+    // Named by its new time from now on; a time 19 ms off still names it, 25 ms off does not.
     EXPECT_EQ(p.planner.retime(2.0, 2.1, 1.5), RetimeResult::unknown);
-    EXPECT_EQ(p.planner.retime(2.0515, 2.04, 1.5), RetimeResult::moved);
+    EXPECT_EQ(p.planner.retime(2.069, 2.04, 1.5), RetimeResult::moved);
     EXPECT_NEAR(p.planner.stroke(0).start, 2.04 - 0.255, 1e-12);
-    EXPECT_EQ(p.planner.retime(2.043, 2.0, 1.5), RetimeResult::unknown);
+    EXPECT_EQ(p.planner.retime(2.065, 2.0, 1.5), RetimeResult::unknown);
+}
+
+TEST(Retime, ARetimeNamesTheNearestStroke) {
+    Planning p;
+    ASSERT_TRUE(p.planner.cue({music::Chord::C, 2.0}, 1.0));
+    ASSERT_TRUE(p.planner.cue({music::Chord::C, 2.03}, 1.0)); // overlaps: planned after the first
+    // 2.018 is within 20 ms of both; it names the one due at 2.03.
+    EXPECT_EQ(p.planner.retime(2.018, 2.9, 1.5), RetimeResult::moved);
+    EXPECT_NEAR(p.planner.stroke(0).intended, 2.0, 1e-12);
+    EXPECT_NEAR(p.planner.stroke(1).intended, 2.9, 1e-12);
 }
 
 TEST(Retime, AStrokeUnderWayOrWithinThePreviewKeepsItsTime) {
