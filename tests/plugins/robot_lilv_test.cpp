@@ -130,8 +130,11 @@ public:
             all.insert(all.end(), p.begin(), p.end());
         return all;
     }
-    /// The frame of the hand's first note-on so far, if any.
-    std::optional<std::uint64_t> first_note_on() const {
+    /// Runs until the hand has struck a whole chord (three pitch classes); the frame of its first
+    /// note-on, none when it did not within run_until's 30 s.
+    std::optional<std::uint64_t> first_strike() {
+        if (!run_until([&] { return pitch_classes_struck().size() == 3; }))
+            return std::nullopt;
         for (const Key& k : keys())
             if ((k.bytes[0] & 0xF0) == 0x90 && k.bytes[2] > 0)
                 return k.frame;
@@ -198,13 +201,12 @@ TEST(RobotPlugin, TheSimulatedArmStrikesEachCuedChordOnKeysOut) {
     EXPECT_NE(rt.out("joint_2"), 0.0f); // the arm hovers over the keyboard
     rt.host.control(symbols::cue_lead) = lead + 0.2f;
     const std::uint64_t cued = rt.cue({65, 69, 72}); // F A C
-    ASSERT_TRUE(rt.run_until([&] { return rt.pitch_classes_struck().size() == 3; }));
+    const std::optional<std::uint64_t> first = rt.first_strike();
+    ASSERT_TRUE(first);
     EXPECT_EQ(rt.pitch_classes_struck(), (std::set<int>{5, 9, 0}));
     // Each note sounds about cue_lead after its cue, on the host's clock (loosely: the host's
     // periods and the arm's control thread are paced by the same wall clock, on a shared
     // machine).
-    const std::optional<std::uint64_t> first = rt.first_note_on();
-    ASSERT_TRUE(first);
     EXPECT_NEAR((static_cast<double>(*first) - static_cast<double>(cued)) / rate, lead + 0.2, 0.25);
     EXPECT_EQ(rt.out(symbols::cues), 1.0f);
     EXPECT_EQ(rt.out(symbols::late_cues), 0.0f);
@@ -226,10 +228,8 @@ TEST(RobotPlugin, TheSimulatedArmKeepsTheHostsClock) {
     const float lead = rt.out(symbols::lead);
     rt.host.control(symbols::cue_lead) = lead + 0.2f;
     const std::uint64_t cued = rt.cue({65, 69, 72}); // F A C
-    ASSERT_TRUE(rt.run_until([&] { return rt.pitch_classes_struck().size() == 3; }))
-        << rt.counters();
-    const std::optional<std::uint64_t> first = rt.first_note_on();
-    ASSERT_TRUE(first);
+    const std::optional<std::uint64_t> first = rt.first_strike();
+    ASSERT_TRUE(first) << rt.counters();
     // The planner aims the stroke at the cue's time; the simulated hand's contact is within a
     // fraction of a millisecond of it (the wall clock, at half speed, would halve the frames).
     EXPECT_NEAR((static_cast<double>(*first) - static_cast<double>(cued)) / rate, lead + 0.2,
@@ -250,10 +250,8 @@ TEST(RobotPlugin, ASkippedCycleMovesTheSimulatedArmsClockOnWithTheHosts) {
     rt.run(period);
     rt.run(period);           // the cue is in
     rt.host.skip(8 * period); // 43 ms the plugin never ran, the hand on its way
-    ASSERT_TRUE(rt.run_until([&] { return rt.pitch_classes_struck().size() == 3; }))
-        << rt.counters();
-    const std::optional<std::uint64_t> first = rt.first_note_on();
-    ASSERT_TRUE(first);
+    const std::optional<std::uint64_t> first = rt.first_strike();
+    ASSERT_TRUE(first) << rt.counters();
     // Counting only the frames it ran, the arm would strike 8 periods (43 ms) late.
     EXPECT_NEAR((static_cast<double>(*first) - static_cast<double>(cued)) / rate, lead + 0.2,
                 0.002);
@@ -279,10 +277,8 @@ TEST(RobotPlugin, ARetimeMovesTheStrokeItNames) {
         for (const midi::MidiEvent& e : retime)
             rt.host.queue_midi(symbols::cue_in, at,
                                std::array<std::uint8_t, 3>{e.bytes[0], e.bytes[1], e.bytes[2]});
-        ASSERT_TRUE(rt.run_until([&] { return rt.pitch_classes_struck().size() == 3; }))
-            << rt.counters();
-        const std::optional<std::uint64_t> first = rt.first_note_on();
-        ASSERT_TRUE(first);
+        const std::optional<std::uint64_t> first = rt.first_strike();
+        ASSERT_TRUE(first) << rt.counters();
         // Within the simulated contact's fraction of a millisecond and the retime's rounding to
         // whole milliseconds.
         EXPECT_NEAR(static_cast<double>(*first) / rate, due + shift, 0.0025) << "shift " << shift;
@@ -301,8 +297,7 @@ TEST(RobotPlugin, ACueStreamsOwnLeadDecidesWhenItsChordSounds) {
     rt.host.control(symbols::cue_lead) = 0.0f; // would make every stroke late
     const int carried = static_cast<int>(std::ceil(1000.0 * (lead + 0.3)));
     const std::uint64_t cued = rt.cue({67, 71, 74}, carried); // G B D
-    ASSERT_TRUE(rt.run_until([&] { return rt.pitch_classes_struck().size() == 3; }));
-    const std::optional<std::uint64_t> first = rt.first_note_on();
+    const std::optional<std::uint64_t> first = rt.first_strike();
     ASSERT_TRUE(first);
     // Loosely, as above: the host's periods and the arm's thread share a loaded machine's clock.
     EXPECT_NEAR((static_cast<double>(*first) - static_cast<double>(cued)) / rate, carried / 1000.0,
