@@ -22,6 +22,18 @@ MidiEvent controller(std::uint32_t frame, std::uint8_t channel, std::uint8_t num
     return e;
 }
 
+static_assert(lsb_controller == msb_controller + 32 && retime_from_lsb == retime_from_msb + 32 &&
+              retime_to_lsb == retime_to_msb + 32);
+
+/// A 14-bit value as MIDI 1.0 pairs it: `msb` with its high seven bits, then msb + 32 with its
+/// low seven, at `frame` on `channel`, into out[0] and out[1].
+void write_pair(MidiEvent* out, std::uint32_t frame, std::uint8_t channel, std::uint8_t msb,
+                int value) noexcept {
+    out[0] = controller(frame, channel, msb, static_cast<std::uint8_t>((value >> 7) & 0x7F));
+    out[1] = controller(frame, channel, static_cast<std::uint8_t>(msb + 32),
+                        static_cast<std::uint8_t>(value & 0x7F));
+}
+
 } // namespace
 
 std::uint16_t milliseconds(double seconds) noexcept {
@@ -36,8 +48,6 @@ std::uint16_t milliseconds(double seconds) noexcept {
 std::size_t stamp(std::span<const MidiEvent> cues, double lead_seconds, std::span<MidiEvent> out,
                   std::size_t& dropped) noexcept {
     const std::uint16_t ms = milliseconds(lead_seconds);
-    const auto high = static_cast<std::uint8_t>(ms >> 7);
-    const auto low = static_cast<std::uint8_t>(ms & 0x7F);
     std::size_t n = 0;
     bool group_open = false;
     std::uint32_t group_frame = 0;
@@ -53,8 +63,8 @@ std::size_t stamp(std::span<const MidiEvent> cues, double lead_seconds, std::spa
                     group_open = false;
                     continue;
                 }
-                out[n++] = controller(e.frame, channel, msb_controller, high);
-                out[n++] = controller(e.frame, channel, lsb_controller, low);
+                write_pair(&out[n], e.frame, channel, msb_controller, ms);
+                n += 2;
                 group_open = true;
                 group_frame = e.frame;
                 group_channel = channel;
@@ -82,15 +92,9 @@ std::size_t write_retime(const Retime& retime, std::uint32_t frame, std::uint8_t
             return 16383;
         return static_cast<int>(std::lround(seconds * 1000.0));
     };
-    const int from = ms(retime.from);
-    const int to = ms(retime.to);
-    const auto high = [](int v) { return static_cast<std::uint8_t>(v >> 7); };
-    const auto low = [](int v) { return static_cast<std::uint8_t>(v & 0x7F); };
     const auto c = static_cast<std::uint8_t>(channel & 0x0F);
-    out[0] = controller(frame, c, retime_from_msb, high(from));
-    out[1] = controller(frame, c, retime_from_lsb, low(from));
-    out[2] = controller(frame, c, retime_to_msb, high(to));
-    out[3] = controller(frame, c, retime_to_lsb, low(to));
+    write_pair(&out[0], frame, c, retime_from_msb, ms(retime.from));
+    write_pair(&out[2], frame, c, retime_to_msb, ms(retime.to));
     return retime_events;
 }
 

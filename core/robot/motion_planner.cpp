@@ -82,10 +82,19 @@ RetimeResult MotionPlanner::retime(double intended, double sound_time,
     return result;
 }
 
-double MotionPlanner::settling_move(double window, double needed) const noexcept {
+double MotionPlanner::early_arrival(double window, double needed) const noexcept {
     // The hand arrives up to arrive_early before the stroke, so a retime can bring it forward.
-    const double early = std::clamp(window - needed, 0.0, timing_.arrive_early);
-    return std::max(window - early, needed);
+    return std::clamp(window - needed, 0.0, timing_.arrive_early);
+}
+
+ChordSwitch MotionPlanner::direct_move(int keys, double d, double window,
+                                       double needed) const noexcept {
+    ChordSwitch move;
+    move.keys = keys;
+    move.distance = keys * d;
+    move.duration = std::max(window - early_arrival(window, needed), needed);
+    move.late = window < needed;
+    return move;
 }
 
 PlannedStroke MotionPlanner::plan(const Cue& cue, double now,
@@ -114,26 +123,18 @@ PlannedStroke MotionPlanner::plan(const Cue& cue, double now,
         if (any_ && last_.end > now) {
             // The last stroke is still to come or under way: the move may borrow from it.
             // Filling the gap after it, the move ends up to arrive_early before the stroke.
-            const double gap = start - last_.start - duration;
-            const double early = std::clamp(gap - needed, 0.0, timing_.arrive_early);
+            const double early = early_arrival(start - last_.start - duration, needed);
             move = plan_switch(keys, d, duration, release_, start - last_.start - early,
                                timing_.switching);
             move_start = last_.start + move.start;
             if (move_start < now) { // too early: the cue came after that moment
-                move = ChordSwitch{};
-                move.keys = keys;
-                move.distance = keys * d;
                 move_start = now;
-                move.duration = settling_move(start - now, needed);
-                move.late = start - now < needed;
+                move = direct_move(keys, d, start - now, needed);
             }
         } else {
             if (any_)
                 move_start = std::max(now, last_.end);
-            move.keys = keys;
-            move.distance = keys * d;
-            move.duration = settling_move(start - move_start, needed);
-            move.late = start - move_start < needed;
+            move = direct_move(keys, d, start - move_start, needed);
         }
         move.start = 0.0; // offsets are taken from move_start
         start = std::max(start, move_start + move.duration);

@@ -116,9 +116,12 @@ private:
     /// Plans `cue` after last_ (the stroke before it, when any_), no move starting before
     /// `now`; `kept` is a move already under way to keep.
     PlannedStroke plan(const Cue& cue, double now, const PlannedStroke* kept) const noexcept;
-    /// A move's duration in a window of `window` s that needs `needed`: the window, less up to
-    /// arrive_early where it is longer than needed.
-    double settling_move(double window, double needed) const noexcept;
+    /// How long before its stroke a move with `window` s that needs `needed` ends: up to
+    /// arrive_early of what the window has to spare.
+    double early_arrival(double window, double needed) const noexcept;
+    /// A move of `keys` white keys of width `d` that fills `window` s (at least `needed`, its
+    /// shortest), ending early_arrival() before it; late when the window is shorter.
+    ChordSwitch direct_move(int keys, double d, double window, double needed) const noexcept;
     PlannedStroke& slot(std::size_t i) noexcept { return queue_[(head_ + i) % kCapacity]; }
 
     const Keyboard* keyboard_;

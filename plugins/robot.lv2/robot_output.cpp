@@ -247,10 +247,8 @@ void RobotOutput::cue(const CueGroup& group, double period_start, double lead) n
         ++unplayable_;
         return;
     }
-    const double arrival = period_start + static_cast<double>(group.frame) / sample_rate_;
-    // What sounds of a simulated or emulated hand is keys_out, a period after the strike: the
-    // hand strikes that much earlier, so that its keys sound when the cue said.
-    const double strike = arrival + lead - key_latency_;
+    const double arrival = arrival_at(group.frame, period_start);
+    const double strike = strike_at(arrival, lead);
     if (strike - arrival < driver_->status().required_lead)
         ++late_;
     driver_->post_cue({*group.chord, strike}, arrival);
@@ -258,10 +256,19 @@ void RobotOutput::cue(const CueGroup& group, double period_start, double lead) n
 
 void RobotOutput::retime(const midi::cue_lead::Retime& retime, std::uint32_t frame,
                          double period_start) noexcept {
-    // Both times as cue() reckons a strike: from the arrival, a key period early.
-    const double arrival = period_start + static_cast<double>(frame) / sample_rate_;
-    driver_->post_retime(arrival + retime.from - key_latency_, arrival + retime.to - key_latency_,
-                         arrival);
+    // Both times reckoned as the cue's were, or the retime would not name its stroke.
+    const double arrival = arrival_at(frame, period_start);
+    driver_->post_retime(strike_at(arrival, retime.from), strike_at(arrival, retime.to), arrival);
+}
+
+double RobotOutput::arrival_at(std::uint32_t frame, double period_start) const noexcept {
+    return period_start + static_cast<double>(frame) / sample_rate_;
+}
+
+double RobotOutput::strike_at(double arrival, double after) const noexcept {
+    // What sounds of a simulated or emulated hand is keys_out, a period after the strike: the
+    // hand strikes that much earlier, so that its keys sound when the cue said.
+    return arrival + after - key_latency_;
 }
 
 void RobotOutput::patch(const LV2_Atom_Object& object) noexcept {

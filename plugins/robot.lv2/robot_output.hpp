@@ -74,6 +74,11 @@ private:
     /// A retime on the cue stream at `frame`: the stroke it names gets its new time.
     void retime(const midi::cue_lead::Retime& retime, std::uint32_t frame,
                 double period_start) noexcept;
+    /// The driver's time of frame `frame` of the period that began at `period_start`.
+    double arrival_at(std::uint32_t frame, double period_start) const noexcept;
+    /// When the hand strikes for a sound `after` s past `arrival` (a key period early where
+    /// keys_out is what sounds).
+    double strike_at(double arrival, double after) const noexcept;
     /// The lead of the cues arriving now: the one the cue stream carries (midi::cue_lead), or
     /// the cue_lead control for a stream that carries none.
     double cue_lead() const noexcept;
