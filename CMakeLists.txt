@@ -51,6 +51,12 @@ if(DUET_SANITIZERS)
     # (docs/benchmarks.md, "Build and test"); tests/ builds its own sources at -O0.
     add_compile_options(-O1 -g1)
 endif()
+# The release tree's build type (./run build, demo, bench, soak) is Release at -O2, the level the
+# benchmarks were measured at, without debug information: it costs 25-45 % of the compile time of
+# the heaviest units here (docs/benchmarks.md, "Build and test"). RelWithDebInfo (-O2 -g) is for a
+# profiler or a debugger: DUET_BUILD_TYPE=RelWithDebInfo ./run build.
+set(CMAKE_C_FLAGS_RELEASE "-O2 -DNDEBUG")
+set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
 if(DUET_FUZZERS)
     # Instrument everything for coverage; only the fuzz executables link the fuzzer main.
     add_compile_options(-fsanitize=fuzzer-no-link,address,undefined)
