@@ -11,9 +11,12 @@ find_package(PkgConfig REQUIRED)
 find_package(Qt6 QUIET COMPONENTS Widgets Charts Test)
 
 include(CMakeDependentOption)
-# The tests need GoogleTest, which `./run test` installs and `./run demo` does not.
+# The tests need GoogleTest and jalv, which `./run test` installs and `./run demo` does not: a
+# machine that has GoogleTest but not jalv (a new Debian machine with its C++ tools) builds the
+# demo without the tests.
 find_package(GTest QUIET)
-cmake_dependent_option(DUET_BUILD_TESTS "Build the tests" ON "GTest_FOUND" OFF)
+find_program(JALV jalv)
+cmake_dependent_option(DUET_BUILD_TESTS "Build the tests" ON "GTest_FOUND;JALV" OFF)
 option(DUET_BUILD_BENCHMARKS "Build the benchmarks" ON)
 cmake_dependent_option(DUET_BUILD_GUI "Build the Qt user interface" ON "Qt6_FOUND" OFF)
 find_package(Torch QUIET GLOBAL)

@@ -73,7 +73,7 @@ gtest_discover_tests(duet_test_plugins_robot DISCOVERY_TIMEOUT 30
 
 # The meter under jalv against a private jackd. With sanitizers the plugin needs their runtime,
 # which the uninstrumented jalv lacks: the test preloads gcc's libasan into it.
-find_program(JALV jalv REQUIRED)
+# JALV: found at the top (the tests are built only with it).
 set(jalv_preload "")
 set(jalv_can_load_the_plugin TRUE)
 if(DUET_SANITIZERS)
