@@ -2,11 +2,18 @@
 // shipped LSTM: every period of a 16-bar performance on average, and the worst kind of period, the
 // one holding a bar line (the last token pushed, the decision, the stroke scheduled). Times are
 // measured per period with a steady clock (manual time), the performance restarting as needed.
+// And the worst periods of a whole rehearsal as the soak plays it (./run soak), by the thread's
+// CPU clock, the clock the soak's "work" is measured by.
 #include "accompany/engine.hpp"
+#include "accompany/humanize.hpp"
 #include "accompany/offline.hpp"
+#include "midi/midi_file.hpp"
 #include "model/lstm_chord_model.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <ctime>
+#include <functional>
 #include <filesystem>
 #include <memory>
 #include <vector>
@@ -117,5 +124,65 @@ void BM_EngineBarLinePeriod(benchmark::State& state) {
     state.counters["bar_lines"] = static_cast<double>(decisions.size());
 }
 BENCHMARK(BM_EngineBarLinePeriod)->Arg(0)->Arg(1)->UseManualTime();
+
+/// The thread's CPU time, s.
+double thread_cpu_seconds() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+/// The soak's rehearsal (the demo session looped): Ode to Joy 30 times as the demo's player plays
+/// it (±4 % drift over 8 bars, 12 ms jitter; each playback its own seed), two bars' rest between
+/// playbacks, into the accompanist at the arm's lead (0.97 s, anticipating) with the shipped
+/// LSTM, in JACK periods of 256 frames. Reports the longest and the second longest period by the
+/// thread's CPU clock against the period (5333 µs).
+void BM_EngineWorstPeriodsOfASoak(benchmark::State& state) {
+    const auto written = midi::read_file(std::filesystem::path(DUET_SOURCE_DIR) /
+                                         "resources/melodies/ode_to_joy.mid")
+                             .all_notes();
+    double length = 0.0;
+    for (const auto& n : written)
+        length = std::max(length, n.off);
+    constexpr double kBpm = 100.0;
+    std::vector<midi::Note> played;
+    for (std::uint32_t k = 0; k < 30; ++k) {
+        accompany::HumanizeOptions h;
+        h.drift = 0.04;
+        h.jitter = 0.012;
+        h.seed = 7 + k;
+        h.bpm = kBpm;
+        const double offset = 1.0 + k * (1.1 * length + 2 * 4 * 60.0 / kBpm);
+        for (midi::Note n : accompany::humanize(written, h)) {
+            n.on += offset;
+            n.off += offset;
+            played.push_back(n);
+        }
+    }
+    const auto input = accompany::to_messages(played, kRate);
+    accompany::Settings s;
+    s.tempo_bpm = kBpm;
+    s.decision = accompany::DecisionMode::anticipate;
+    s.lead = 0.97;
+    constexpr std::uint32_t kSoakPeriod = 256;
+    std::vector<double> periods;
+    for (auto _ : state) {
+        accompany::Engine engine(kRate, s, &shipped_model());
+        periods.clear();
+        periods.reserve(static_cast<std::size_t>(input.back().frame / kSoakPeriod) + 8192);
+        double before = thread_cpu_seconds();
+        accompany::run_offline(engine, input, kSoakPeriod, 30.0, [&](const accompany::Engine&) {
+            const double now = thread_cpu_seconds();
+            periods.push_back(now - before);
+            before = thread_cpu_seconds();
+        });
+    }
+    std::partial_sort(periods.begin(), periods.begin() + 2, periods.end(), std::greater<>());
+    state.counters["periods"] = static_cast<double>(periods.size());
+    state.counters["longest_us"] = 1e6 * periods[0];
+    state.counters["second_us"] = 1e6 * periods[1];
+    state.counters["budget_us"] = 1e6 * kSoakPeriod / kRate;
+}
+BENCHMARK(BM_EngineWorstPeriodsOfASoak)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 } // namespace

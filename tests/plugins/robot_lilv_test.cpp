@@ -259,10 +259,12 @@ TEST(RobotPlugin, ASkippedCycleMovesTheSimulatedArmsClockOnWithTheHosts) {
 }
 
 // A retime on the cue stream (midi::cue_lead) moves the stroke it names: the hand, cued a lead
-// ahead, strikes when the retime says, 60 ms later or 60 ms earlier, in the host's frames.
+// ahead, strikes when the retime says, 60 ms later or 60 ms earlier, in the host's frames. The
+// host runs at half speed, as above: at full speed on a loaded machine the arm's thread computed
+// 3 keys too late for their period (late_keys), which says nothing of the retime.
 TEST(RobotPlugin, ARetimeMovesTheStrokeItNames) {
     for (const double shift : {0.06, -0.06}) {
-        RealTimeHost rt;
+        RealTimeHost rt(2.0);
         ASSERT_TRUE(rt.status_is(statuses::running));
         const float lead = rt.out(symbols::lead);
         rt.host.control(symbols::cue_lead) = lead + 0.2f;
