@@ -4,7 +4,8 @@
 add_executable(duet_test_integration_jack
     jack_server_test.cpp
     jack_client_test.cpp
-    jack_midi_timing_test.cpp)
+    jack_midi_timing_test.cpp
+    memory_lock_test.cpp)
 target_link_libraries(duet_test_integration_jack PRIVATE duet_jack duet_test_support duet_warnings
                       GTest::gtest_main GTest::gmock)
 gtest_discover_tests(duet_test_integration_jack DISCOVERY_TIMEOUT 30
