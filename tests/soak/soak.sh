@@ -87,6 +87,8 @@ read -r rss_ref rss_max rss_last < <(awk -v warm="$warm" 'NR > 1 && $1 >= warm {
     END { print ref, max, last }' "$out/rss.tsv")
 growth=$(awk -v r="$rss_ref" -v m="$rss_max" 'BEGIN { printf "%.2f", 100 * (m - r) / r }')
 field() { sed -nE "s/^$1 = ([0-9.eE+-]+)$/\\1/p" "$out/duet.log" | tail -1; }
+memory_locked=$(grep -q '^memory: locked in RAM' "$out/duet.log" && echo yes ||
+    echo "no: $(sed -nE 's/^duet: memory not locked in RAM: //p' "$out/duet.log")")
 bars_measured=$(field 'meter: bars_measured')
 sounding=$(sed -nE 's/^take: .*, ([0-9]+) still sounding at the end$/\1/p' "$out/duet.log")
 playbacks=$(sed -nE 's/^player: ([0-9]+) playbacks.*/\1/p' "$out/duet.log")
@@ -127,6 +129,7 @@ bars_together=""
     echo "| resident memory after $warm s | $((rss_ref / 1024)) MiB | |"
     echo "| resident memory, most after that | $((rss_max / 1024)) MiB (+$growth %) | ≤ +5 % |"
     echo "| resident memory at the end | $((rss_last / 1024)) MiB | |"
+    echo "| memory locked in RAM (duet's mlockall) | $memory_locked | |"
     echo "| playbacks of the melody | ${playbacks:-?} | |"
     echo "| bars the human played / both played (all but each playback's first) | ${bars_played:-?} / ${bars_together:-?} | |"
     echo "| bars measured by the meter | ${bars_measured:-?} | all that both played |"
