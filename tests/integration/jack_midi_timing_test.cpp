@@ -230,30 +230,45 @@ TEST(MidiPlayerStop, ReleasesEverySoundingNoteAtOnceAndPlaysNothingMore) {
             {i * 24000,
              3,
              {static_cast<std::uint8_t>(0x90 | (i % 4)), static_cast<std::uint8_t>(40 + i), 100}});
-    MidiPlayer player{events, server.client_name("player"), server.name()};
-    MidiRecorder recorder{256, server.client_name("recorder"), server.name()};
-    player.client().connect(player.port_name(), recorder.port_name());
-    ASSERT_TRUE(test::eventually(
-        [&] { return player.client().connected(player.port_name(), recorder.port_name()); }));
-    EXPECT_FALSE(player.stopped());
-    player.start_next_period();
-    ASSERT_TRUE(test::eventually([&] { return player.events_played() >= 3; }));
-    player.stop();
-    ASSERT_TRUE(test::eventually([&] { return player.stopped(); }));
-    EXPECT_TRUE(player.finished());
-    const std::size_t played = player.events_played();
-    ASSERT_LT(played, events.size()) << "the stop came after the end; the machine is too loaded";
-    // Past where the whole sequence would have ended, and a few periods more.
-    const jack_nframes_t end = *player.start_frame() + events.back().frame + 8 * server.period();
-    ASSERT_TRUE(test::eventually(
-        [&] { return static_cast<std::int32_t>(player.client().frame_time() - end) >= 0; }));
-    const std::vector<MidiEvent> recorded = recorder.drain();
+    // A take in which either client had an xrun is played again (at most 8 times): in a cycle a
+    // client misses, the MIDI written in it is lost (a JACK MIDI buffer lasts one cycle), and on a
+    // loaded machine the recorder once missed one of the six events so.
+    std::vector<MidiEvent> recorded;
+    std::size_t played = 0;
+    jack_nframes_t start = 0;
+    int takes = 0;
+    for (bool clean = false; !clean; ++takes) {
+        ASSERT_LT(takes, 8) << "every take overlapped an xrun; the machine is too loaded";
+        MidiPlayer player{events, server.client_name("player" + std::to_string(takes)),
+                          server.name()};
+        MidiRecorder recorder{256, server.client_name("recorder" + std::to_string(takes)),
+                              server.name()};
+        player.client().connect(player.port_name(), recorder.port_name());
+        ASSERT_TRUE(test::eventually(
+            [&] { return player.client().connected(player.port_name(), recorder.port_name()); }));
+        EXPECT_FALSE(player.stopped());
+        player.start_next_period();
+        ASSERT_TRUE(test::eventually([&] { return player.events_played() >= 3; }));
+        player.stop();
+        ASSERT_TRUE(test::eventually([&] { return player.stopped(); }));
+        EXPECT_TRUE(player.finished());
+        played = player.events_played();
+        ASSERT_LT(played, events.size())
+            << "the stop came after the end; the machine is too loaded";
+        // Past where the whole sequence would have ended, and a few periods more.
+        start = *player.start_frame();
+        const jack_nframes_t end = start + events.back().frame + 8 * server.period();
+        ASSERT_TRUE(test::eventually(
+            [&] { return static_cast<std::int32_t>(player.client().frame_time() - end) >= 0; }));
+        recorded = recorder.drain();
+        clean = player.client().xruns() == 0 && recorder.client().xruns() == 0;
+    }
     ASSERT_EQ(recorded.size(), 2 * played);
     for (std::size_t i = 0; i < played; ++i)
         EXPECT_EQ(recorded[i].bytes, events[i].bytes) << "event " << i;
     const jack_nframes_t released = recorded[played].frame;
     EXPECT_GT(static_cast<std::int32_t>(released - recorded[played - 1].frame), 0);
-    EXPECT_EQ((released - *player.start_frame()) % server.period(), 0u)
+    EXPECT_EQ((released - start) % server.period(), 0u)
         << "the note-offs fall on a period's first frame";
     std::vector<std::uint8_t> keys;
     for (std::size_t i = played; i < recorded.size(); ++i) {
