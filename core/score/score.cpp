@@ -64,7 +64,8 @@ struct Parser {
         auto [ptr, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), octave);
         if (digits.empty() || ec != std::errc() || ptr != digits.data() + digits.size())
             fail("'" + std::string(name) + "' has no octave number (C4 is middle C)");
-        const int pitch = (octave + 1) * 12 + pc;
+        // The octave first: (octave + 1) * 12 of a long number overflows an int.
+        const int pitch = octave >= -1 && octave <= 10 ? (octave + 1) * 12 + pc : -1;
         if (pitch < 0 || pitch > 127)
             fail("'" + std::string(name) + "' is outside the MIDI range C-1 .. G9");
         return pitch;

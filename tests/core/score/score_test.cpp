@@ -61,6 +61,7 @@ TEST(Score, BadInputIsNamedWithItsLine) {
     expect_error("C4 0\n", "must be positive");
     expect_error("C4 1/0\n", "divides by zero");
     expect_error("G9 1 C#10 1\n", "outside the MIDI range");
+    expect_error("C1596117041 1\n", "outside the MIDI range"); // found by fuzz_score: no overflow
     expect_error("tempo 5\n", "tempo must be");
     expect_error("meter 4/3\n", "not a time signature");
     expect_error("C4 1\ntempo 90\n", "before the first note");
