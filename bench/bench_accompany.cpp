@@ -13,8 +13,8 @@
 #include <algorithm>
 #include <chrono>
 #include <ctime>
-#include <functional>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <vector>
 
