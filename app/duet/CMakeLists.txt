@@ -1,6 +1,6 @@
 # duet: the rehearsal application. The window (app/window) when the GUI is built; the headless
 # mode always.
-add_executable(duet main.cpp arguments.cpp headless.cpp)
+add_executable(duet main.cpp arguments.cpp headless.cpp memory.cpp)
 target_link_libraries(duet PRIVATE duet_engine duet_paths duet_warnings)
 if(DUET_BUILD_GUI)
     target_sources(duet PRIVATE window_app.cpp)

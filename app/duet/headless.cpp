@@ -7,6 +7,7 @@
 #include "engine/rehearsal.hpp"
 #include "engine/session.hpp"
 #include "engine/session_document.hpp"
+#include "memory.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -137,6 +138,7 @@ int run_headless(const Arguments& args) {
         std::printf("session: %s\n", file.string().c_str());
     }
 
+    lock_memory_before_the_clients();
     if (args.has("--session") && play.take_dir.empty())
         return run_supervised(session, *args.value("--session"), options, play.seconds, play.loop,
                               args.value("--save-session"));

@@ -2,7 +2,6 @@
 // arguments.cpp for the command line.
 #include "arguments.hpp"
 #include "headless.hpp"
-#include "jack/memory_lock.hpp"
 #ifdef DUET_WITH_WINDOW
 #include "window_app.hpp"
 #endif
@@ -18,16 +17,8 @@ int main(int argc, char** argv) {
             std::fputs(usage, stdout);
             return 0;
         }
-        // Before any client starts: a page the kernel reclaimed and a process callback then
-        // touches makes that callback wait for it, past its period.
-        const duet::jack::MemoryLock memory = duet::jack::lock_memory();
-        if (!memory.locked)
-            std::fprintf(stderr, "duet: memory not locked in RAM: %s\n", memory.reason.c_str());
-        if (args.has("--headless")) {
-            if (memory.locked)
-                std::printf("memory: locked in RAM\n");
+        if (args.has("--headless"))
             return run_headless(args);
-        }
 #ifdef DUET_WITH_WINDOW
         return run_window(args, argc, argv);
 #else

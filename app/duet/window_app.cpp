@@ -2,6 +2,7 @@
 
 #include "engine/demo.hpp"
 #include "headless.hpp"
+#include "memory.hpp"
 #include "paths/paths.hpp"
 #include "window/main_window.hpp"
 #include "window/nsm_link.hpp"
@@ -39,6 +40,7 @@ int run_window(const Arguments& args, int argc, char** argv) {
         setenv("QT_QPA_PLATFORM", "offscreen", 1); // a picture needs no display
     }
     const double seconds = args.seconds();
+    lock_memory_before_the_clients();
 
     QApplication application(argc, argv);
     QApplication::setApplicationName(QStringLiteral("Duet"));

@@ -55,13 +55,14 @@ say "duet plays the demo session in a loop for $seconds s"
     --take "$out/take" >"$out/duet.log" 2>&1 &
 duet_pid=$!
 began=$(date +%s)
-printf 'seconds\trss_kib\n' >"$out/rss.tsv"
+printf 'seconds\trss_kib\tlocked_kib\n' >"$out/rss.tsv"
 # Samples while the melody plays; writing the take afterwards is not the rehearsal.
 while kill -0 "$duet_pid" 2>/dev/null; do
     now=$(($(date +%s) - began))
     [ "$now" -ge "$seconds" ] && break
-    rss=$(awk '/^VmRSS:/ { print $2 }' "/proc/$duet_pid/status" 2>/dev/null || true)
-    [ -n "$rss" ] && printf '%s\t%s\n' "$now" "$rss" >>"$out/rss.tsv"
+    read -r rss locked < <(awk '/^VmRSS:/ { r = $2 } /^VmLck:/ { l = $2 } END { print r, l + 0 }' \
+        "/proc/$duet_pid/status" 2>/dev/null) || rss=""
+    [ -n "$rss" ] && printf '%s\t%s\t%s\n' "$now" "$rss" "$locked" >>"$out/rss.tsv"
     sleep 5
 done
 status=0
@@ -87,7 +88,8 @@ read -r rss_ref rss_max rss_last < <(awk -v warm="$warm" 'NR > 1 && $1 >= warm {
     END { print ref, max, last }' "$out/rss.tsv")
 growth=$(awk -v r="$rss_ref" -v m="$rss_max" 'BEGIN { printf "%.2f", 100 * (m - r) / r }')
 field() { sed -nE "s/^$1 = ([0-9.eE+-]+)$/\\1/p" "$out/duet.log" | tail -1; }
-memory_locked=$(grep -q '^memory: locked in RAM' "$out/duet.log" && echo yes ||
+locked_max=$(awk 'NR > 1 && $3 > m { m = $3 } END { print m + 0 }' "$out/rss.tsv")
+memory_locked=$([ "$locked_max" -gt 0 ] && echo "yes, up to $((locked_max / 1024)) MiB" ||
     echo "no: $(sed -nE 's/^duet: memory not locked in RAM: //p' "$out/duet.log")")
 bars_measured=$(field 'meter: bars_measured')
 sounding=$(sed -nE 's/^take: .*, ([0-9]+) still sounding at the end$/\1/p' "$out/duet.log")
@@ -129,7 +131,7 @@ bars_together=""
     echo "| resident memory after $warm s | $((rss_ref / 1024)) MiB | |"
     echo "| resident memory, most after that | $((rss_max / 1024)) MiB (+$growth %) | ≤ +5 % |"
     echo "| resident memory at the end | $((rss_last / 1024)) MiB | |"
-    echo "| memory locked in RAM (duet's mlockall) | $memory_locked | |"
+    echo "| memory locked in RAM (duet's mlockall; VmLck) | $memory_locked | |"
     echo "| playbacks of the melody | ${playbacks:-?} | |"
     echo "| bars the human played / both played (all but each playback's first) | ${bars_played:-?} / ${bars_together:-?} | |"
     echo "| bars measured by the meter | ${bars_measured:-?} | all that both played |"
