@@ -89,7 +89,8 @@ read -r rss_ref rss_max rss_last < <(awk -v warm="$warm" 'NR > 1 && $1 >= warm {
 growth=$(awk -v r="$rss_ref" -v m="$rss_max" 'BEGIN { printf "%.2f", 100 * (m - r) / r }')
 field() { sed -nE "s/^$1 = ([0-9.eE+-]+)$/\\1/p" "$out/duet.log" | tail -1; }
 locked_max=$(awk 'NR > 1 && $3 > m { m = $3 } END { print m + 0 }' "$out/rss.tsv")
-memory_locked=$([ "$locked_max" -gt 0 ] && echo "yes, up to $((locked_max / 1024)) MiB" ||
+memory_locked=$([ "$locked_max" -gt 0 ] &&
+    echo "yes: mappings of $((locked_max / 1024)) MiB, each page locked as it is touched" ||
     echo "no: $(sed -nE 's/^duet: memory not locked in RAM: //p' "$out/duet.log")")
 bars_measured=$(field 'meter: bars_measured')
 sounding=$(sed -nE 's/^take: .*, ([0-9]+) still sounding at the end$/\1/p' "$out/duet.log")
