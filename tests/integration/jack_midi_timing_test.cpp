@@ -66,6 +66,9 @@ std::vector<MidiEvent> sequence() {
     return events;
 }
 
+/// How many takes a timing test plays before it gives up on finding one without an xrun.
+constexpr int kTakeAttempts = 8;
+
 class MidiTiming : public ::testing::Test {
 protected:
     MidiTiming() {
@@ -128,15 +131,14 @@ protected:
     // again; what is asserted is only ever asserted on an xrun-free take.
     template <class StartRequest>
     Take play_without_xruns(StartRequest start_request) {
-        constexpr int attempts = 8;
         std::vector<std::size_t> xruns;
-        for (int attempt = 0; attempt < attempts; ++attempt) {
+        for (int attempt = 0; attempt < kTakeAttempts; ++attempt) {
             Take take = play(start_request);
             if (take.xruns == 0)
                 return take;
             xruns.push_back(take.xruns);
         }
-        ADD_FAILURE() << "every one of " << attempts << " takes overlapped xruns (counts "
+        ADD_FAILURE() << "every one of " << kTakeAttempts << " takes overlapped xruns (counts "
                       << ::testing::PrintToString(xruns) << "); the machine is too loaded";
         return {};
     }
@@ -230,15 +232,16 @@ TEST(MidiPlayerStop, ReleasesEverySoundingNoteAtOnceAndPlaysNothingMore) {
             {i * 24000,
              3,
              {static_cast<std::uint8_t>(0x90 | (i % 4)), static_cast<std::uint8_t>(40 + i), 100}});
-    // A take in which either client had an xrun is played again (at most 8 times): in a cycle a
-    // client misses, the MIDI written in it is lost (a JACK MIDI buffer lasts one cycle), and on a
-    // loaded machine the recorder once missed one of the six events so.
+    // A take in which either client had an xrun is played again (kTakeAttempts in all): in a cycle
+    // a client misses, the MIDI written in it is lost (a JACK MIDI buffer lasts one cycle), and on
+    // a loaded machine the recorder once missed one of the six events so.
     std::vector<MidiEvent> recorded;
     std::size_t played = 0;
     jack_nframes_t start = 0;
     int takes = 0;
     for (bool clean = false; !clean; ++takes) {
-        ASSERT_LT(takes, 8) << "every take overlapped an xrun; the machine is too loaded";
+        ASSERT_LT(takes, kTakeAttempts)
+            << "every take overlapped an xrun; the machine is too loaded";
         MidiPlayer player{events, server.client_name("player" + std::to_string(takes)),
                           server.name()};
         MidiRecorder recorder{256, server.client_name("recorder" + std::to_string(takes)),
