@@ -28,14 +28,26 @@ void normalise(std::array<double, kChords>& b) noexcept {
         v /= total;
 }
 
-/// Multiplies the belief by the emission of one melody sixteenth: `in` for the chords holding its
-/// pitch class, `out` for the others. Rests and tokens over 12 observe nothing.
+/// The likelihood of one melody sixteenth under each chord: `in` for the chords holding its pitch
+/// class, `out` for the others; a rest or a token over 12 observes nothing (all 1).
+std::array<double, kChords> likelihood(music::Token token, double in, double out) noexcept {
+    std::array<double, kChords> l{};
+    l.fill(1.0);
+    if (token == music::kRest || token >= music::kTokenValues)
+        return l;
+    const unsigned bit = 1U << music::pitch_class(token);
+    for (std::size_t c = 0; c < kChords; ++c)
+        l[c] = (music::pitch_class_mask(music::kAllChords[c]) & bit) != 0 ? in : out;
+    return l;
+}
+
+/// Multiplies the belief by the emission of one melody sixteenth (likelihood()).
 void emit(std::array<double, kChords>& b, music::Token token, double in, double out) noexcept {
     if (token == music::kRest || token >= music::kTokenValues)
         return;
-    const unsigned bit = 1U << music::pitch_class(token);
+    const std::array<double, kChords> l = likelihood(token, in, out);
     for (std::size_t c = 0; c < kChords; ++c)
-        b[c] *= (music::pitch_class_mask(music::kAllChords[c]) & bit) != 0 ? in : out;
+        b[c] *= l[c];
     normalise(b);
 }
 
@@ -53,6 +65,7 @@ ChordChooser::ChordChooser(const ChooserTuning& tuning, const HarmonyModel& harm
     tuning_.song_horizon = finite_in(tuning.song_horizon, d.song_horizon, 0.0, 64.0);
     tuning_.song_from = finite_in(tuning.song_from, d.song_from, 0.0, 64.0);
     tuning_.credible_share = finite_in(tuning.credible_share, d.credible_share, 0.0, 1.0);
+    tuning_.consonance_weight = finite_in(tuning.consonance_weight, d.consonance_weight, 0.0, 4.0);
     tuning_.forecast_steps = std::clamp(tuning.forecast_steps, 1, 4 * music::kStepsPerBar + 1);
     harmony_.chord_tone_share = finite_in(harmony.chord_tone_share, 0.7, 0.25, 0.99);
     const double a = harmony_.chord_tone_share;
@@ -62,6 +75,13 @@ ChordChooser::ChordChooser(const ChooserTuning& tuning, const HarmonyModel& harm
     hold_out_ = std::pow((1.0 - a) / 9.0, tuning_.evidence_weight * tuning_.hold_weight);
     recall_in_ = std::pow(a / 3.0, tuning_.recall_weight);
     recall_out_ = std::pow((1.0 - a) / 9.0, tuning_.recall_weight);
+    for (std::size_t c = 0; c < kChords; ++c)
+        for (std::size_t pc = 0; pc < 12; ++pc) {
+            double sum = 0.0;
+            for (const int tone : music::pitch_classes(music::kAllChords[c]))
+                sum += music::consonance(static_cast<int>(pc), tone);
+            consonance_[c][pc] = sum / 3.0;
+        }
     // remaining(s) = 1 + (1 - q(s+1)) remaining(s+1), round the bar until it settles.
     remaining_.fill(1.0);
     for (int pass = 0; pass < 64; ++pass)
@@ -117,6 +137,11 @@ void ChordChooser::transition(Belief& b, int into_step,
         }
     normalise(next);
     b = next;
+}
+
+std::array<double, music::kChordCount> ChordChooser::emission(music::Token token,
+                                                              bool held) const noexcept {
+    return likelihood(token, held ? hold_in_ : emit_in_, held ? hold_out_ : emit_out_);
 }
 
 void ChordChooser::observe(Belief& b, music::Token token, bool held) const noexcept {
@@ -187,6 +212,7 @@ ChordChooser::expected_fit(const model::ChordProbabilities& p, int ahead) const 
                            : 0.0;
     for (std::size_t pc = 0; pc < 12; ++pc)
         w[pc] = (1.0 - eta) / 12.0 + (eta > 0.0 ? eta * song_pcs_[pc] / song_count_ : 0.0);
+    const double lambda = ahead < tuning_.forecast_steps ? tuning_.consonance_weight : 0.0;
     std::array<double, kChords> fit{};
     for (std::size_t t = 0; t < kChords; ++t) {
         const unsigned tones = music::pitch_class_mask(music::kAllChords[t]);
@@ -195,14 +221,20 @@ ChordChooser::expected_fit(const model::ChordProbabilities& p, int ahead) const 
             if ((tones >> pc) & 1U)
                 in += w[pc];
         const double out = 1.0 - in;
+        // The melody's pitch classes if t sounds.
+        std::array<double, 12> melody{};
+        for (std::size_t pc = 0; pc < 12; ++pc)
+            melody[pc] = (tones >> pc) & 1U ? a * w[pc] / std::max(in, 1e-12)
+                                            : (1.0 - a) * w[pc] / std::max(out, 1e-12);
         for (std::size_t c = 0; c < kChords; ++c) {
             const unsigned mask = music::pitch_class_mask(music::kAllChords[c]);
-            double share = 0.0;
-            for (std::size_t pc = 0; pc < 12; ++pc)
+            double share = 0.0, consonance = 0.0;
+            for (std::size_t pc = 0; pc < 12; ++pc) {
                 if ((mask >> pc) & 1U)
-                    share += (tones >> pc) & 1U ? a * w[pc] / std::max(in, 1e-12)
-                                                : (1.0 - a) * w[pc] / std::max(out, 1e-12);
-            fit[c] += double(p[t]) * share;
+                    share += melody[pc];
+                consonance += melody[pc] * consonance_[c][pc];
+            }
+            fit[c] += double(p[t]) * (share + lambda * consonance);
         }
     }
     return fit;

@@ -52,6 +52,15 @@ struct ChooserTuning {
     /// notes with two likely ones (Em between C and G: Em for the first eight bars of Ode to Joy
     /// at the robot's lead). The chord sounding is kept by the change cost whatever its share.
     double credible_share = 0.5;
+    /// How much a chord's expected consonance with the melody adds to its expected fit, for a
+    /// choice made less than forecast_steps ahead: the mean, over the melody the forecast expects
+    /// and the chord's three tones, of music::consonance (PCS, Yeh et al. 2021), times this. Of
+    /// two chords that hold the expected notes about as well, the one whose tones clash less with
+    /// the rest of them. On POP909 validation songs at lead 0 it raised every fit metric (note-in-
+    /// chord 0.725 → 0.734, PCS 0.569 → 0.578) and on the bundled tunes too (strict 63.6 → 69.5 %);
+    /// heard far ahead, at the robot's lead, it lowered them, so a forecast does not hear it
+    /// (docs/model-report.md). 0: not heard.
+    double consonance_weight = 0.15;
 };
 
 /// Chooses the chord to strike from what has been heard, sixteenth by sixteenth: the forward
@@ -70,7 +79,8 @@ struct ChooserTuning {
 /// is kept unless another beats it by change_cost sixteenths over the chord's expected remaining
 /// duration (from the harmony model's change probabilities). For a choice made ahead, the share
 /// of each pitch class among a chord's tones and among the others moves towards the melody's
-/// own histogram (song_prior, song_horizon).
+/// own histogram (song_prior, song_horizon). A choice for the next steps also weighs how
+/// consonant each chord is with the melody expected (consonance_weight).
 ///
 /// Fixed-size state: nothing allocates, locks or throws.
 class ChordChooser {
@@ -103,7 +113,13 @@ public:
     [[nodiscard]] model::ChordProbabilities
     forecast(int ahead = 0, const model::ChordProbabilities* next_bar_prior = nullptr,
              music::Token also = music::kRest) const noexcept;
-    /// The expected fit of each chord under a distribution.
+    /// The likelihood of hearing `token` under each chord, as hear() weighs it: a rest or a token
+    /// over 12 observes nothing (all 1); `held`: it holds the pitch class of the step before.
+    [[nodiscard]] std::array<double, music::kChordCount> emission(music::Token token,
+                                                                  bool held) const noexcept;
+    /// The expected fit of each chord under a distribution, for a choice `ahead` steps from now:
+    /// its expected share of chord tones, plus, under forecast_steps ahead, consonance_weight
+    /// times its expected consonance.
     [[nodiscard]] std::array<double, music::kChordCount>
     expected_fit(const model::ChordProbabilities& p, int ahead = 0) const noexcept;
     /// The chord to strike `ahead` steps from now, with `sounding` the chord that sounds then.
@@ -133,6 +149,8 @@ private:
     int mismatches_ = 0;
     /// The expected sixteenths a chord struck on each step sounds before the harmony changes.
     std::array<double, music::kStepsPerBar> remaining_{};
+    /// music::consonance of each pitch class against each chord, the mean over its three tones.
+    std::array<std::array<double, 12>, music::kChordCount> consonance_{};
     Belief belief_{};
     std::array<double, 12> song_pcs_{}; ///< melody sixteenths heard, by pitch class
     double song_count_ = 0.0;

@@ -1,5 +1,7 @@
 #include "judge/fit.hpp"
 
+#include "music/chord.hpp"
+
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -69,22 +71,6 @@ unsigned mask_of(std::optional<music::Chord> chord) {
     return chord ? music::pitch_class_mask(*chord) : 0U;
 }
 
-int consonance(int melody_pitch_class, int chord_pitch_class) {
-    switch (std::abs(melody_pitch_class - chord_pitch_class)) {
-    case 0:
-    case 3:
-    case 4:
-    case 7:
-    case 8:
-    case 9:
-        return 1;
-    case 5:
-        return 0;
-    default:
-        return -1;
-    }
-}
-
 void score(std::span<const Frame> frames, std::span<const unsigned> chords, FitTally& tally) {
     if (frames.size() != chords.size())
         throw std::invalid_argument("judge::score: one chord per frame");
@@ -128,7 +114,7 @@ void score(std::span<const Frame> frames, std::span<const unsigned> chords, FitT
         }
         for (int pc = 0; pc < 12; ++pc)
             if ((mask >> pc) & 1U) {
-                tally.consonance += consonance(f.pitch_class, pc);
+                tally.consonance += music::consonance(f.pitch_class, pc);
                 ++tally.pairs;
             }
     }

@@ -68,8 +68,4 @@ Fit fit_of(const FitTally& tally);
 /// reports note-in-chord.
 Fit mean_fit(std::span<const FitTally> songs);
 
-/// PCS of one melody pitch class against one chord tone, reading the interval as the reference
-/// code does (|a - b| without folding: 0, 3, 4, 7, 8, 9 consonant (+1), 5 neutral (0), else -1).
-int consonance(int melody_pitch_class, int chord_pitch_class);
-
 } // namespace duet::judge

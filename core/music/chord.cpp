@@ -1,6 +1,7 @@
 #include "music/chord.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 #include <stdexcept>
 #include <string>
 
@@ -69,6 +70,22 @@ std::optional<Chord> chord_from_pitch_class_mask(unsigned mask) noexcept {
         if (pitch_class_mask(chord) == mask)
             return chord;
     return std::nullopt;
+}
+
+int consonance(int melody_pitch_class, int chord_pitch_class) noexcept {
+    switch (std::abs(melody_pitch_class - chord_pitch_class)) {
+    case 0:
+    case 3:
+    case 4:
+    case 7:
+    case 8:
+    case 9:
+        return 1;
+    case 5:
+        return 0;
+    default:
+        return -1;
+    }
 }
 
 std::array<int, 3> voicing(Chord c, int octave) {

@@ -33,6 +33,11 @@ unsigned pitch_class_mask(Chord c) noexcept;
 /// notes of any voicing or doubling of it, and no other.
 std::optional<Chord> chord_from_pitch_class_mask(unsigned mask) noexcept;
 
+/// The pitch consonance (PCS, Yeh et al. 2021) of a melody pitch class against one chord tone,
+/// reading the interval as the reference code does (|a - b| without folding): 0, 3, 4, 7, 8, 9
+/// semitones consonant (+1), 5 neutral (0), any other dissonant (-1).
+int consonance(int melody_pitch_class, int chord_pitch_class) noexcept;
+
 /// Root-position MIDI voicing with the root in the given octave (MIDI octave: C4 = 60 is octave 4),
 /// e.g. voicing(Chord::Am, 3) = {57, 60, 64}. Throws std::out_of_range when a key leaves 0..127.
 std::array<int, 3> voicing(Chord c, int octave);

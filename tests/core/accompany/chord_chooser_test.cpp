@@ -1,6 +1,7 @@
 // The listening chooser on cases worked by hand. A harmony model with α = 0.7 so that
 // F(c | c') = 0.7 |c ∩ c'| / 3 + 0.3 (3 - |c ∩ c'|) / 9: a chord scores 0.7 against itself, 0.5
 // against one sharing two notes, 0.3 against one sharing one, 0.1 against one sharing none.
+// Those cases leave the consonance out (shares()); its own test weighs it.
 #include "accompany/chord_chooser.hpp"
 #include "allocation/allocation_counter.hpp"
 
@@ -43,7 +44,14 @@ HarmonyModel bar_changes(double change) {
 
 /// A chooser that takes the model's word at the bar line (β = 1, a full change) and hears
 /// nothing else yet.
-ChordChooser told(const model::ChordProbabilities& prior, ChooserTuning tuning = {}) {
+/// The default tuning without the consonance term: a fit is the expected share of chord tones.
+ChooserTuning shares() {
+    ChooserTuning t;
+    t.consonance_weight = 0.0;
+    return t;
+}
+
+ChordChooser told(const model::ChordProbabilities& prior, ChooserTuning tuning = shares()) {
     tuning.model_weight = 1.0;
     ChordChooser chooser(tuning, bar_changes(1.0));
     chooser.enter(0, &prior);
@@ -85,13 +93,39 @@ TEST(ChordChooser, AChangeGoesOnlyToACredibleChord) {
     EXPECT_EQ(chooser.choose(std::nullopt), Chord::C);
     EXPECT_EQ(chooser.choose(Chord::Em), Chord::Em);
     // With every chord credible (credible_share 0) the hedge wins.
-    ChooserTuning any;
+    ChooserTuning any = shares();
     any.credible_share = 0.0;
     EXPECT_EQ(told(prior, any).choose(std::nullopt), Chord::Em);
     // At 0.2 Em (0.1 ≥ 0.09) is credible again.
-    ChooserTuning loose;
+    ChooserTuning loose = shares();
     loose.credible_share = 0.2;
     EXPECT_EQ(told(prior, loose).choose(std::nullopt), Chord::Em);
+}
+
+TEST(ChordChooser, ANearChoiceWeighsConsonanceToBreakATieOfSharedNotes) {
+    // P(F) = P(Am) = 0.5: each holds 0.5 · 0.7 + 0.5 · 0.5 = 0.6 of the melody (F A C, A C E),
+    // a tie that goes to the lower index, F. The melody expected is 0.7/3 on A and C, 0.7/6 +
+    // 0.3/18 on F and E, 0.3/9 on the other eight. Its mean consonance against F's tones (F A C) is
+    // 19/45, against Am's (A C E) 13/30 (music::consonance, summed over each pitch class's
+    // intervals to the three tones). With weight 0.15, Am scores 0.6 + 0.15 · 13/30 = 0.665 and
+    // F 0.6 + 0.15 · 19/45 = 0.66333.
+    ChooserTuning tuning = shares();
+    tuning.consonance_weight = 0.15;
+    const ChordChooser chooser = told(only({{Chord::F, 0.5f}, {Chord::Am, 0.5f}}), tuning);
+    // (The model's probabilities are floored at 1e-4, so the other five chords keep a little.)
+    const auto fit = chooser.expected_fit(chooser.forecast());
+    EXPECT_NEAR(fit[at(Chord::Am)], 0.6 + 0.15 * 13.0 / 30.0, 1e-3);
+    EXPECT_NEAR(fit[at(Chord::F)], 0.6 + 0.15 * 19.0 / 45.0, 1e-3);
+    EXPECT_NEAR(fit[at(Chord::Am)] - fit[at(Chord::F)], 0.15 * (13.0 / 30.0 - 19.0 / 45.0), 1e-4);
+    EXPECT_EQ(chooser.choose(std::nullopt), Chord::Am);
+    // A forecast (forecast_steps ahead or more) does not hear it: the tie, and F.
+    const int far = tuning.forecast_steps;
+    const auto plain = chooser.expected_fit(chooser.forecast(far), far);
+    EXPECT_NEAR(plain[at(Chord::Am)], 0.6, 1e-3);
+    EXPECT_NEAR(plain[at(Chord::Am)], plain[at(Chord::F)], 1e-9);
+    EXPECT_EQ(chooser.choose(std::nullopt, far), Chord::F);
+    // Weight 0: the tie again.
+    EXPECT_EQ(told(only({{Chord::F, 0.5f}, {Chord::Am, 0.5f}})).choose(std::nullopt), Chord::F);
 }
 
 TEST(ChordChooser, FarAheadTheMelodysOwnPitchClassesWeighIn) {
@@ -100,7 +134,7 @@ TEST(ChordChooser, FarAheadTheMelodysOwnPitchClassesWeighIn) {
     // tones weigh 3/18, the others 15/18) a C chord scores α w(G) / (3/18) for G plus
     // (1 - α) (w(C) + w(E)) / (15/18) for C and E: 0.7 / 3 + 0.3 · 8/15 = 0.39333, where an even
     // spread gives 0.7 / 3 + 0.3 · 2/9 = 0.3. A choice for the next step is unchanged.
-    ChordChooser chooser(ChooserTuning{}, bar_changes(0.0));
+    ChordChooser chooser(shares(), bar_changes(0.0));
     for (int step = 0; step < music::kStepsPerBar; ++step) {
         chooser.enter(step);
         chooser.hear(token(0));
@@ -119,7 +153,7 @@ TEST(ChordChooser, FarAheadTheMelodysOwnPitchClassesWeighIn) {
     // A new phrase forgets the song; song_prior 0 never hears it.
     chooser.reset();
     EXPECT_NEAR(chooser.expected_fit(g, 16)[at(Chord::C)], 0.3, 1e-6);
-    ChooserTuning deaf;
+    ChooserTuning deaf = shares();
     deaf.song_prior = 0.0;
     ChordChooser plain(deaf, bar_changes(0.0));
     for (int step = 0; step < music::kStepsPerBar; ++step) {

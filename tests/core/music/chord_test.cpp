@@ -122,5 +122,19 @@ TEST(Chord, IndexFollowsDeclarationOrder) {
         EXPECT_EQ(index(kAllChords[static_cast<std::size_t>(i)]), i);
 }
 
+TEST(Consonance, ReadsTheIntervalUnfoldedAsTheReferenceCodeDoes) {
+    EXPECT_EQ(consonance(0, 0), 1);
+    EXPECT_EQ(consonance(0, 4), 1);
+    EXPECT_EQ(consonance(0, 7), 1);
+    EXPECT_EQ(consonance(0, 9), 1); // a minor third below, unfolded
+    EXPECT_EQ(consonance(9, 0), 1);
+    EXPECT_EQ(consonance(0, 5), 0); // the fourth
+    EXPECT_EQ(consonance(7, 0), 1); // |7 - 0| = 7
+    EXPECT_EQ(consonance(0, 2), -1);
+    EXPECT_EQ(consonance(11, 0), -1); // 11: a semitone
+    EXPECT_EQ(consonance(0, 6), -1);
+    EXPECT_EQ(consonance(2, 11), 1); // |2 - 11| = 9
+}
+
 } // namespace
 } // namespace duet::music
