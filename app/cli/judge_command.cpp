@@ -47,9 +47,9 @@ melody sixteenth against the chord sounding at that moment: note-in-chord, stric
 the annotated chord, CTnCTR and PCS (Yeh et al. 2021), chord changes per bar and the chord
 histogram's entropy. The same scorer runs the references (the annotated chords, always the tonic,
 the majority class, the template on the previous bar, the previous bar's chord, the template on
-the bar itself, an HMM forward filter). Songs are cut into phrases of 4-beat bars that begin on a
-downbeat carrying a melody note; a song's phrases are played in order into one engine, as a
-pianist plays a song through. Each SCORE.txt (a score text with `chords` lines, as the bundled
+the bar itself, an HMM forward filter and its smoother). Songs are cut into phrases of 4-beat
+bars that begin on a downbeat carrying a melody note; a song's phrases are played in order into
+one engine, as a pianist plays a song through. Each SCORE.txt (a score text with `chords` lines, as the bundled
 melodies have) is judged the same way in a second table, against the chords written there.
 
   --pop909 DIR          the data set (required)
@@ -68,6 +68,7 @@ melodies have) is judged the same way in a second table, against the chords writ
   --song-from S
   --song-horizon S
   --credible-share R
+  --consonance-weight L
   --forecast-steps K
   --harmony-model       print the harmony model learnt from the training songs (as the C++
                         initialiser of accompany::HarmonyModel::pop909()) and stop
@@ -249,6 +250,7 @@ int judge_accompaniment(std::span<char* const> argv) {
                      "--song-from",
                      "--song-horizon",
                      "--credible-share",
+                     "--consonance-weight",
                      "--forecast-steps",
                      "--summary-into",
                      "--json",
@@ -308,6 +310,8 @@ int judge_accompaniment(std::span<char* const> argv) {
     tuning.hold_weight = args.number_or("--hold-weight", tuning.hold_weight, 0, 1);
     tuning.change_cost = args.number_or("--change-cost", tuning.change_cost, 0, 16);
     tuning.credible_share = args.number_or("--credible-share", tuning.credible_share, 0, 1);
+    tuning.consonance_weight =
+        args.number_or("--consonance-weight", tuning.consonance_weight, 0, 4);
     tuning.forecast_steps = static_cast<int>(
         args.number_or("--forecast-steps", tuning.forecast_steps, 1, 4 * music::kStepsPerBar + 1));
 
@@ -436,7 +440,10 @@ int judge_accompaniment(std::span<char* const> argv) {
               "window* rows let the downbeat stroke wait for the human's note (their gap column "
               "is what that costs). The references: the *HMM forward filter* is the chooser's "
               "harmony model alone (no chord model, no memory, no hysteresis; it may change chord "
-              "on any sixteenth); *repetition* plays the template on the bar that followed the "
+              "on any sixteenth); the *HMM smoother* is the same model hearing the whole phrase "
+              "(forward-backward: each sixteenth's likeliest chord given all its melody), what "
+              "the melody alone says of the labels when the future is known; *repetition* plays "
+              "the template on the bar that followed the "
               "latest earlier bar like the one just played. The harmony model learns its change "
               "rate per step and its chord bigram from the training songs' labels; the majority "
               "class is the training songs' most frequent labelled chord ("
@@ -447,7 +454,7 @@ int judge_accompaniment(std::span<char* const> argv) {
            << "The chooser's tuning was chosen on the validation part (`--part validation`, "
               "sweeping `--change-cost`, `--model-weight`, `--recall-weight`, `--hold-weight`, "
               "`--evidence-weight`, `--song-prior`, `--song-from`, `--song-horizon`, "
-              "`--credible-share` and `--forecast-steps`, and "
+              "`--credible-share`, `--forecast-steps` and `--consonance-weight`, and "
               "the bundled tunes beside it), never on the test part: evidence weight "
            << fixed(tuning.evidence_weight, 2) << ", hold weight " << fixed(tuning.hold_weight, 2)
            << ", model weight β " << fixed(tuning.model_weight, 2) << ", recall weight "
@@ -455,8 +462,10 @@ int judge_accompaniment(std::span<char* const> argv) {
            << ", song prior " << fixed(tuning.song_prior, 0) << " sixteenths, from "
            << fixed(tuning.song_from, 0) << " to " << fixed(tuning.song_horizon, 0)
            << " steps ahead, credible share " << fixed(tuning.credible_share, 2)
-           << " (a change goes only to a chord at least that share as likely as the likeliest). "
-              "Strokes and corrections over all songs:\n\n"
+           << " (a change goes only to a chord at least that share as likely as the likeliest), "
+              "consonance weight "
+           << fixed(tuning.consonance_weight, 2) << " (for a choice under " << tuning.forecast_steps
+           << " steps ahead). Strokes and corrections over all songs:\n\n"
            << "| engine row | strokes | corrective strokes |\n|---|---:|---:|\n";
     for (std::size_t r = 0; r < engines.size(); ++r)
         report << "| " << rows[r].name << " | " << rows[r].strokes << " | " << rows[r].corrections

@@ -112,6 +112,8 @@ std::string_view name(Reference reference) {
         return "template on the bar itself (sees the future)";
     case Reference::hmm:
         return "HMM forward filter";
+    case Reference::hmm_smoother:
+        return "HMM smoother (sees the future)";
     case Reference::repetition:
         return "repetition";
     }
@@ -119,7 +121,8 @@ std::string_view name(Reference reference) {
 }
 
 bool sees_future(Reference reference) {
-    return reference == Reference::annotated || reference == Reference::template_same;
+    return reference == Reference::annotated || reference == Reference::template_same ||
+           reference == Reference::hmm_smoother;
 }
 
 FrameChords reference_chords(Reference reference, const data::Song& song, const Phrase& phrase,
@@ -162,6 +165,8 @@ FrameChords reference_chords(Reference reference, const data::Song& song, const 
     }
     case Reference::hmm:
         return forward_filter(frames, statistics);
+    case Reference::hmm_smoother:
+        return forward_backward(frames, statistics);
     case Reference::repetition: {
         // The template on the bar that followed the latest earlier bar (anywhere before in the
         // song) alike to the one just played, as accompany::BarMemory recalls it; without one,
@@ -190,11 +195,24 @@ FrameChords reference_chords(Reference reference, const data::Song& song, const 
     return FrameChords(frames.size(), 0U);
 }
 
-FrameChords forward_filter(std::span<const Frame> frames, const HarmonyStatistics& statistics) {
+namespace {
+
+/// The chooser as the plain HMM: no chord model, each heard sixteenth one emission.
+accompany::ChordChooser plain_hmm(const HarmonyStatistics& statistics) {
     accompany::ChooserTuning plain;
     plain.model_weight = 0.0;
     plain.evidence_weight = 1.0;
-    accompany::ChordChooser filter(plain, statistics.model);
+    return accompany::ChordChooser(plain, statistics.model);
+}
+
+music::Token token_of(const Frame& f) {
+    return f.pitch_class < 0 ? music::kRest : static_cast<music::Token>(f.pitch_class + 1);
+}
+
+} // namespace
+
+FrameChords forward_filter(std::span<const Frame> frames, const HarmonyStatistics& statistics) {
+    accompany::ChordChooser filter = plain_hmm(statistics);
     FrameChords out;
     out.reserve(frames.size());
     std::size_t last_bar = static_cast<std::size_t>(-1);
@@ -210,8 +228,53 @@ FrameChords forward_filter(std::span<const Frame> frames, const HarmonyStatistic
         const std::size_t best =
             static_cast<std::size_t>(std::max_element(p.begin(), p.end()) - p.begin());
         out.push_back(music::pitch_class_mask(music::kAllChords[best]));
-        filter.hear(f.pitch_class < 0 ? music::kRest
-                                      : static_cast<music::Token>(f.pitch_class + 1));
+        filter.hear(token_of(f));
+    }
+    return out;
+}
+
+FrameChords forward_backward(std::span<const Frame> frames, const HarmonyStatistics& statistics) {
+    using Belief = std::array<double, kChords>;
+    const std::size_t n = frames.size();
+    // Forward: the filter's belief after hearing each sixteenth, and that sixteenth's emission.
+    accompany::ChordChooser filter = plain_hmm(statistics);
+    std::vector<Belief> forward(n), emission(n);
+    music::Token last = music::kRest;
+    for (std::size_t i = 0; i < n; ++i) {
+        filter.enter(frames[i].step);
+        const music::Token t = token_of(frames[i]);
+        emission[i] = filter.emission(t, t == last);
+        filter.hear(t);
+        last = t;
+        const model::ChordProbabilities p = filter.forecast();
+        for (std::size_t c = 0; c < kChords; ++c)
+            forward[i][c] = p[c];
+    }
+    // Backward: β_i(c) = Σ_d P(d at i+1 | c at i) e_{i+1}(d) β_{i+1}(d), normalised.
+    const accompany::HarmonyModel& h = filter.harmony();
+    FrameChords out(n, 0U);
+    Belief beta;
+    beta.fill(1.0);
+    for (std::size_t i = n; i-- > 0;) {
+        std::size_t best = 0;
+        for (std::size_t c = 1; c < kChords; ++c)
+            if (forward[i][c] * beta[c] > forward[i][best] * beta[best])
+                best = c;
+        out[i] = music::pitch_class_mask(music::kAllChords[best]);
+        if (i == 0)
+            break;
+        const double q = h.change_at[static_cast<std::size_t>(frames[i].step)];
+        Belief ahead{};
+        double total = 0.0;
+        for (std::size_t c = 0; c < kChords; ++c) {
+            double sum = (1.0 - q) * emission[i][c] * beta[c];
+            for (std::size_t d = 0; d < kChords; ++d)
+                sum += q * h.after[c][d] * emission[i][d] * beta[d];
+            ahead[c] = sum;
+            total += sum;
+        }
+        for (std::size_t c = 0; c < kChords; ++c)
+            beta[c] = total > 0.0 ? ahead[c] / total : 1.0 / kChords;
     }
     return out;
 }

@@ -30,16 +30,19 @@ enum class Reference {
     label_previous,    ///< the previous bar's annotated chord again
     template_same,     ///< the template on the bar itself: sees the bar's future
     hmm,               ///< forward filter: duration-weighted emissions and a chord bigram (causal)
+    hmm_smoother,      ///< the same HMM's forward-backward smoother: each sixteenth's likeliest
+                       ///< chord given the whole phrase's melody (sees the future)
     repetition,        ///< the template on the bar that followed the latest earlier bar alike to
                        ///< the one just played (the engine's memory, alone; causal)
 };
-inline constexpr std::array<Reference, 8> kReferences = {Reference::annotated,
+inline constexpr std::array<Reference, 9> kReferences = {Reference::annotated,
                                                          Reference::tonic,
                                                          Reference::majority,
                                                          Reference::template_previous,
                                                          Reference::label_previous,
                                                          Reference::template_same,
                                                          Reference::hmm,
+                                                         Reference::hmm_smoother,
                                                          Reference::repetition};
 std::string_view name(Reference reference);
 /// Whether it may use what the melody plays later than the moment it is scored at.
@@ -53,5 +56,10 @@ FrameChords reference_chords(Reference reference, const data::Song& song, const 
 /// up to the sixteenth before (the harmony model's forward filter, each heard sixteenth one
 /// emission), with no chord model and no hysteresis.
 FrameChords forward_filter(std::span<const Frame> frames, const HarmonyStatistics& statistics);
+
+/// The same HMM seeing the whole phrase: at each sixteenth, the chord most probable given all of
+/// the phrase's melody (forward-backward). What the melody alone says of the labels, with the
+/// future known: the ceiling of the harmony model, not of a causal accompanist.
+FrameChords forward_backward(std::span<const Frame> frames, const HarmonyStatistics& statistics);
 
 } // namespace duet::judge

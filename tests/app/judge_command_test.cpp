@@ -58,7 +58,7 @@ TEST(JudgeCommand, ScoresTheEngineBesideTheReferencesOnHeldOutSongs) {
     std::map<std::string, nlohmann::json> fit;
     for (const auto& row : j["rows"])
         fit[row["name"].get<std::string>()] = row["fit"];
-    ASSERT_EQ(fit.size(), 15u);
+    ASSERT_EQ(fit.size(), 16u);
     const auto nic = [&](const std::string& name) {
         EXPECT_TRUE(fit.count(name)) << name;
         return fit[name]["note_in_chord"].get<double>();
@@ -73,6 +73,14 @@ TEST(JudgeCommand, ScoresTheEngineBesideTheReferencesOnHeldOutSongs) {
     EXPECT_GT(labels, template_previous + 0.05);
     EXPECT_GT(listening, bar_chord + 0.03);
     EXPECT_GT(listening, tonic);
+    // The HMM hearing the whole phrase is a ceiling, not a causal rival (on 4 songs it need not
+    // beat the filter's strict accuracy; over the test part it does, 39.7 % against 33.5 %).
+    for (const auto& row : j["rows"]) {
+        if (row["name"] == "HMM smoother (sees the future)") {
+            EXPECT_EQ(row["kind"], "reference (sees the future)");
+        }
+    }
+    EXPECT_TRUE(fit.count("HMM smoother (sees the future)"));
     for (const auto& [name, f] : fit) {
         EXPECT_GE(f["note_in_chord"].get<double>(), 0.0) << name;
         EXPECT_LE(f["note_in_chord"].get<double>(), 1.0) << name;
