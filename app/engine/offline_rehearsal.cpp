@@ -233,6 +233,8 @@ RecordedTake OfflineRehearsal::play(double tail) {
         }
         take.meter_bars = met::latest_per_bar(messages);
     }
+    if (host::Instance* r = robot())
+        take.robot = control_outputs(*r);
     if (host::Instance* a = accompanist()) {
         take.accompanist = control_outputs(*a);
         take.accompanist_controls = control_inputs(*a);

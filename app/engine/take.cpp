@@ -175,6 +175,8 @@ RecordedTake TakeRecorder::take(jack_nframes_t start) {
         take.meter = Rehearsal::outputs(*meter);
     take.accompanist = Rehearsal::outputs(accompanist_of(rehearsal_));
     take.accompanist_controls = control_inputs(accompanist_of(rehearsal_));
+    if (const host::JackInstance* robot = rehearsal_.robot())
+        take.robot = Rehearsal::outputs(*robot);
     take.partner_source = chords_source_;
     take.partner = std::string(name(rehearsal_.arm_link().state().partner));
     if (rehearsal_.player()) {
@@ -321,6 +323,7 @@ TakeFiles write_take(const RecordedTake& take, const std::filesystem::path& dir)
         {"accompanist_bars", accompanist_bars},
         {"accompanist_outputs", by_symbol(take.accompanist)},
         {"accompanist_controls", by_symbol(take.accompanist_controls)},
+        {"robot_outputs", by_symbol(take.robot)},
         {"note", "bars, strokes and gaps in analysis are measured from the recorded MIDI; "
                  "meter_bars and accompanist_bars are the plugins' own messages (chords in C, "
                  "the model's key)"}};

@@ -28,6 +28,9 @@ struct RecordedTake {
     /// The accompanist's input controls at the end: the settings it played with (its lead and
     /// anticipation as the arm's link set them, key, model, strokes ...), by symbol.
     std::map<std::string, float> accompanist_controls;
+    /// The robot's output controls at the end, when one played (its lead, its strokes late,
+    /// its retimes and those that came too late ...), by symbol.
+    std::map<std::string, float> robot;
     double sample_rate = 48000.0;
     double bpm = 90.0;
     int beats_per_bar = 4;
