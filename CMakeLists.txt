@@ -80,6 +80,7 @@ if(DUET_BUILD_GUI)
 endif()
 add_subdirectory(app)
 add_subdirectory(fuzz)
+add_subdirectory(tests/soak) # the soak's stall probe
 if(DUET_BUILD_TESTS)
     add_subdirectory(tests)
 endif()

@@ -191,6 +191,11 @@ int run_headless(const Arguments& args) {
                         t.wall.longest * 1e3, static_cast<unsigned long long>(t.wall.over_period),
                         static_cast<unsigned long long>(t.late_by_itself));
         }
+        // When each late one came (the latest of them), to set beside the machine's stalls.
+        for (const auto& [name, t] : timings)
+            for (const jack::LateCallback& late : t.latest_late)
+                std::printf("late: %s: at %.6f s, work %.3f ms, wall %.3f ms\n", name.c_str(),
+                            late.began, late.work * 1e3, late.wall * 1e3);
         std::printf("wrote %s\nwrote %s\n", result.files.midi.string().c_str(),
                     result.files.json.string().c_str());
         if (!result.files.wav.empty())

@@ -145,21 +145,38 @@ int Client::on_process(jack_nframes_t frames, void* self) noexcept {
     if (blocked)
         count(client->blocked_);
     if (static_cast<double>(cpu_took) > period_ns ||
-        (blocked && static_cast<double>(took) > period_ns))
-        count(client->late_by_itself_);
+        (blocked && static_cast<double>(took) > period_ns)) {
+        const std::uint64_t n = client->late_by_itself_.load(std::memory_order_relaxed);
+        LateRecord& r = client->late_log_[n % kLateKept];
+        r.began_ns.store(
+            std::chrono::duration_cast<std::chrono::nanoseconds>(began.time_since_epoch()).count(),
+            std::memory_order_relaxed);
+        r.work_ns.store(cpu_took, std::memory_order_relaxed);
+        r.wall_ns.store(took, std::memory_order_relaxed);
+        client->late_by_itself_.store(n + 1, std::memory_order_release);
+    }
     // Published last, so that a reader's mean never counts a call whose time is not yet added.
     client->calls_.store(client->calls_.load(std::memory_order_relaxed) + 1,
                          std::memory_order_release);
     return 0;
 }
 
-ProcessTiming Client::process_timing() const noexcept {
+ProcessTiming Client::process_timing() const {
     ProcessTiming timing;
     timing.calls = calls_.load(std::memory_order_acquire);
     timing.wall = wall_.read(timing.calls);
     timing.work = work_.read(timing.calls);
     timing.blocked = blocked_.load(std::memory_order_relaxed);
-    timing.late_by_itself = late_by_itself_.load(std::memory_order_relaxed);
+    timing.late_by_itself = late_by_itself_.load(std::memory_order_acquire);
+    const std::uint64_t kept = std::min<std::uint64_t>(timing.late_by_itself, kLateKept);
+    timing.latest_late.reserve(kept);
+    for (std::uint64_t i = timing.late_by_itself - kept; i < timing.late_by_itself; ++i) {
+        const LateRecord& r = late_log_[i % kLateKept];
+        timing.latest_late.push_back(
+            {static_cast<double>(r.began_ns.load(std::memory_order_relaxed)) * 1e-9,
+             static_cast<double>(r.work_ns.load(std::memory_order_relaxed)) * 1e-9,
+             static_cast<double>(r.wall_ns.load(std::memory_order_relaxed)) * 1e-9});
+    }
     return timing;
 }
 

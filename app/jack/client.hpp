@@ -47,6 +47,13 @@ struct CallbackTimes {
     double mean = 0.0;             ///< s
 };
 
+/// One callback that made its cycle late by itself, as ProcessTiming::late_by_itself counts it.
+struct LateCallback {
+    double began = 0.0; ///< s on std::chrono::steady_clock (CLOCK_MONOTONIC): when it began
+    double work = 0.0;  ///< s, by the thread's CPU clock
+    double wall = 0.0;  ///< s, by the wall clock
+};
+
 /// How long a client's process callbacks took since it was activated, two ways:
 /// - `wall`: by the wall clock from their first line to their last, time the thread was not
 ///   running (preempted, or its virtual CPU stalled) included;
@@ -62,6 +69,10 @@ struct ProcessTiming {
     CallbackTimes work;
     std::uint64_t blocked = 0;        ///< callbacks in which the thread gave up the CPU on its own
     std::uint64_t late_by_itself = 0; ///< callbacks over their period by work, or blocked and over
+    /// The latest of those (at most Client::kLateKept), oldest first: when each came, to set
+    /// beside what else the machine did then. Read while the client runs, a record being written
+    /// over at that moment may mix two callbacks; read after deactivate() they are exact.
+    std::vector<LateCallback> latest_late;
 };
 
 /// A JACK client: opened on construction (never starting a server), closed on destruction.
@@ -71,6 +82,9 @@ struct ProcessTiming {
 /// destruction still releases everything.
 class Client {
 public:
+    /// Late-by-itself callbacks whose times are kept (ProcessTiming::latest_late).
+    static constexpr std::size_t kLateKept = 64;
+
     /// Opens client `name` on server `server` (empty: the default server, or $JACK_DEFAULT_SERVER).
     /// Throws JackError naming both when the server is not running or refuses the client.
     explicit Client(const std::string& name, const std::string& server = {});
@@ -118,8 +132,9 @@ public:
     /// How many xruns the server has reported since this client opened. In a period with an
     /// xrun, clients may run late and see the next period's frame time.
     std::size_t xruns() const noexcept { return xruns_.load(std::memory_order_acquire); }
-    /// The process callbacks' timing since activate() (any thread).
-    ProcessTiming process_timing() const noexcept;
+    /// The process callbacks' timing since activate() (any thread but the process thread: it
+    /// allocates).
+    ProcessTiming process_timing() const;
 
     /// False once the server has shut down or dropped this client.
     bool alive() const noexcept { return alive_.load(std::memory_order_acquire); }
@@ -156,6 +171,13 @@ private:
     std::atomic<std::uint64_t> calls_{0};
     std::atomic<std::uint64_t> blocked_{0};
     std::atomic<std::uint64_t> late_by_itself_{0};
+    /// The latest late-by-itself callbacks, a ring indexed by their count.
+    struct LateRecord {
+        std::atomic<std::int64_t> began_ns{0};
+        std::atomic<std::uint64_t> work_ns{0};
+        std::atomic<std::uint64_t> wall_ns{0};
+    };
+    std::array<LateRecord, kLateKept> late_log_{};
     CallbackClock wall_;
     CallbackClock work_;
     static int on_process(jack_nframes_t frames, void* self) noexcept;

@@ -5,7 +5,9 @@
 #include "support/eventually.hpp"
 #include "support/jack_server.hpp"
 
+#include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <ctime>
 #include <string>
@@ -102,9 +104,13 @@ TEST(JackClient, TimesItsCallbacksWorkApartFromWaiting) {
     Client client(server.client_name("timed"), server.name());
     const double period = static_cast<double>(client.buffer_size()) / client.sample_rate();
     WorkAndSleep handler(period);
+    const double before =
+        std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
     client.activate(handler);
     ASSERT_TRUE(test::eventually([&] { return handler.calls() > WorkAndSleep::kSleepCall + 10; }));
     client.deactivate();
+    const double after =
+        std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
     const ProcessTiming timing = client.process_timing();
     EXPECT_GE(timing.calls, WorkAndSleep::kSleepCall + 10);
     // The working callback overran its period by its own CPU time, and so by the wall clock.
@@ -117,6 +123,17 @@ TEST(JackClient, TimesItsCallbacksWorkApartFromWaiting) {
     EXPECT_GE(timing.blocked, 1u);
     EXPECT_GE(timing.late_by_itself, 1u);
     EXPECT_LE(timing.late_by_itself, timing.wall.over_period);
+    // Each is kept with its time (on the steady clock, within the test) and its two lengths: the
+    // working one among them, two periods of work.
+    ASSERT_EQ(timing.latest_late.size(), std::min<std::size_t>(timing.late_by_itself, 64));
+    bool working_one = false;
+    for (const LateCallback& late : timing.latest_late) {
+        EXPECT_GT(late.began, before);
+        EXPECT_LT(late.began + late.wall, after);
+        EXPECT_LE(late.work, late.wall + 1e-4);
+        working_one = working_one || late.work >= 2.0 * period;
+    }
+    EXPECT_TRUE(working_one);
     // The rest did nothing: over 50 and more calls the mean work is about 2/50 of a period; and
     // each callback's CPU time lies within its wall time.
     EXPECT_LT(timing.work.mean, 0.2 * period);

@@ -8,7 +8,11 @@
 #     own: a lock, I/O, a page brought in). The cycles jackd reports late, and the clients it
 #     lists as unfinished in them, are reported beside: those include every client the machine
 #     did not run in time (jackd names each client after a late one; the dummy backend's own
-#     timer wakes late);
+#     timer wakes late). On a virtual machine a stalled virtual CPU's time is charged to the
+#     thread it stalled, as if it were work, so with STALL_PROBE (duet_stall_probe: a thread per
+#     CPU above JACK's priority, waking every millisecond) each late callback is set beside the
+#     machine's stalls: one that a stall of at least STALL_MS overlaps was the machine's, and
+#     the goal counts the others;
 #   - resident memory after the first minute and at most after it (flat: within 5 %);
 #   - notes still sounding once the player has stopped and the last chord is over (stuck notes);
 #   - the bars the meter measured against the bars both played: every bar the human played but
@@ -16,26 +20,31 @@
 #     from the bar before it, and a playback comes in after a bar's rest).
 # Exits 1 when a goal is missed, 2 on a usage error.
 #
-# usage: soak.sh DUET_EXECUTABLE MINUTES OUT_DIR
+# usage: soak.sh DUET_EXECUTABLE MINUTES OUT_DIR [STALL_PROBE]
 set -euo pipefail
 
-[ $# -eq 3 ] || { echo "usage: $0 DUET_EXECUTABLE MINUTES OUT_DIR" >&2; exit 2; }
+[ $# -eq 3 ] || [ $# -eq 4 ] ||
+    { echo "usage: $0 DUET_EXECUTABLE MINUTES OUT_DIR [STALL_PROBE]" >&2; exit 2; }
 duet=$1
 minutes=$2
 out=$3
+probe=${4:-}
+stall_ms=2 # a wake-up this late is a stall of the machine (the probe wakes every millisecond)
 [[ "$minutes" =~ ^[0-9]+([.][0-9]+)?$ ]] || { echo "soak: MINUTES must be a number" >&2; exit 2; }
 seconds=$(awk -v m="$minutes" 'BEGIN { printf "%d", m * 60 }')
 [ "$seconds" -ge 30 ] || { echo "soak: at least half a minute" >&2; exit 2; }
 
 say() { printf '==> %s\n' "$*" >&2; }
 mkdir -p "$out"
-rm -f "$out"/{jackd.log,duet.log,rss.tsv,soak.md}
+rm -f "$out"/{jackd.log,duet.log,rss.tsv,soak.md,stalls.log}
 
 name="duet-soak-$$"
 jack_pid=""
 duet_pid=""
+probe_pid=""
 cleanup() {
     [ -n "$duet_pid" ] && kill "$duet_pid" 2>/dev/null || true
+    [ -n "$probe_pid" ] && kill "$probe_pid" 2>/dev/null || true
     if [ -n "$jack_pid" ]; then
         kill "$jack_pid" 2>/dev/null || true
         wait "$jack_pid" 2>/dev/null || true
@@ -49,6 +58,12 @@ JACK_NO_AUDIO_RESERVATION=1 DBUS_SESSION_BUS_ADDRESS=disabled: \
 jack_pid=$!
 jack_wait -w -s "$name" -t 20 >/dev/null ||
     { cat "$out/jackd.log" >&2; echo "soak: jackd did not come up" >&2; exit 1; }
+
+if [ -n "$probe" ]; then
+    say "the machine's stalls: $probe $stall_ms"
+    "$probe" "$stall_ms" >"$out/stalls.log" 2>&1 &
+    probe_pid=$!
+fi
 
 say "duet plays the demo session in a loop for $seconds s"
 "$duet" --headless --demo --loop --seconds "$seconds" --server "$name" --no-start-server \
@@ -68,6 +83,11 @@ done
 status=0
 wait "$duet_pid" || status=$?
 duet_pid=""
+if [ -n "$probe_pid" ]; then
+    kill "$probe_pid" 2>/dev/null || true
+    wait "$probe_pid" 2>/dev/null || true
+    probe_pid=""
+fi
 cat "$out/duet.log" >&2
 [ "$status" -eq 0 ] || { echo "soak: duet exited with status $status" >&2; exit 1; }
 
@@ -102,11 +122,23 @@ process_re='^process: (.*): ([0-9]+) periods; work mean ([0-9.]+) ms, longest ([
 process_fields() { PROCESS_RE="$process_re" perl -ne 'print join("\t", @{^CAPTURE}), "\n" if /$ENV{PROCESS_RE}/' "$out/duet.log"; }
 duet_overruns=$(process_fields | awk -F '\t' '{ n += $10 } END { print n + 0 }')
 clients_timed=$(grep -cE "$process_re" "$out/duet.log" || true)
+# Each late callback duet kept ("late: NAME: at T s, work X ms, wall Y ms") beside the probe's
+# stalls ("stall: cpu N at T s, L ms late"): in a stall when one overlaps it (1 ms either side).
+stalls_seen=""
+in_stalls=""
+if [ -n "$probe" ] && grep -q '^probe: cpu' "$out/stalls.log"; then
+    stalls_seen=$(grep -c '^stall:' "$out/stalls.log" || true)
+    in_stalls=$(awk -f "$(dirname "$0")/late_in_stalls.awk" "$out/stalls.log" "$out/duet.log")
+fi
+late_kept=$(grep -c '^late: ' "$out/duet.log" || true)
+# The goal's count: every late callback, less those a stall of the machine overlapped.
+duet_caused=$duet_overruns
+[ -n "$in_stalls" ] && duet_caused=$((duet_overruns - in_stalls))
 
 problems=()
 [ "$clients_timed" -gt 0 ] || problems+=("duet reported no process timing")
-[ "$duet_overruns" -eq 0 ] ||
-    problems+=("$duet_overruns of Duet's process callbacks overran their period by their own work, or blocked and overran it")
+[ "$duet_caused" -eq 0 ] ||
+    problems+=("$duet_caused of Duet's process callbacks overran their period by their own work, or blocked and overran it${in_stalls:+, with no stall of the machine beside them}")
 awk -v g="$growth" 'BEGIN { exit !(g <= 5.0) }' || problems+=("resident memory grew $growth %")
 [ "${sounding:-1}" -eq 0 ] || problems+=("${sounding:-?} notes still sounding at the end")
 bars_together=""
@@ -123,7 +155,13 @@ bars_together=""
     echo
     echo "| figure | value | goal |"
     echo "| --- | ---: | --- |"
-    echo "| Duet's callbacks late by themselves: over the period by their own work, or blocked and over it (late cycles Duet caused) | $duet_overruns | 0 |"
+    echo "| Duet's callbacks late by themselves: over the period by their own work (the thread's CPU time), or blocked and over it | $duet_overruns | |"
+    if [ -n "$in_stalls" ]; then
+        echo "| of those kept with their time, in a stall of the machine (the probe's wake-up ≥ $stall_ms ms late on a CPU, overlapping) | $in_stalls of $late_kept | |"
+        echo "| stalls of the machine the probe saw (wake-ups ≥ $stall_ms ms late) | $stalls_seen | |"
+        echo "| the probe, per CPU | $(sed -nE 's/^probe: cpu ([0-9]+): (.*)$/cpu \1: \2/p' "$out/stalls.log" | paste -sd ';' | sed 's/;/; /g') | |"
+    fi
+    echo "| late cycles Duet caused: late by themselves${in_stalls:+, outside the stalls of the machine} | $duet_caused | 0 |"
     echo "| cycles that missed their deadline (jackd's \"Process error\") | $late_cycles | |"
     echo "| clients jackd lists unfinished in them, Duet's | $client_xruns | |"
     echo "| by client | ${blamed:-none} | |"

@@ -1,0 +1,19 @@
+# The soak's own tool, built in every tree (./run soak uses the release tree, which has no tests).
+find_package(Threads REQUIRED)
+add_executable(duet_stall_probe stall_probe.cpp)
+target_link_libraries(duet_stall_probe PRIVATE Threads::Threads duet_warnings)
+set_target_properties(duet_stall_probe PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin")
+
+if(DUET_BUILD_TESTS)
+    # The soak's count of late callbacks in the machine's stalls, on logs worked by hand: of four
+    # late callbacks, the accompanist's lies in a 10 ms stall and the meter's ends inside a 3 ms
+    # one; the player's meets none, the robot's ends 14 ms before one.
+    add_test(NAME soak.late_in_stalls
+             COMMAND awk -f "${CMAKE_CURRENT_SOURCE_DIR}/late_in_stalls.awk"
+                     "${CMAKE_CURRENT_SOURCE_DIR}/fixtures/stalls.log"
+                     "${CMAKE_CURRENT_SOURCE_DIR}/fixtures/duet.log")
+    set_tests_properties(soak.late_in_stalls PROPERTIES PASS_REGULAR_EXPRESSION "^2\n$" LABELS soak)
+    add_test(NAME soak.stall_probe
+             COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/stall_probe_test.sh" $<TARGET_FILE:duet_stall_probe>)
+    set_tests_properties(soak.stall_probe PROPERTIES LABELS soak TIMEOUT 30)
+endif()
