@@ -69,6 +69,7 @@ melodies have) is judged the same way in a second table, against the chords writ
   --song-horizon S
   --credible-share R
   --consonance-weight L
+  --recall-chord-weight W
   --forecast-steps K
   --harmony-model       print the harmony model learnt from the training songs (as the C++
                         initialiser of accompany::HarmonyModel::pop909()) and stop
@@ -251,6 +252,7 @@ int judge_accompaniment(std::span<char* const> argv) {
                      "--song-horizon",
                      "--credible-share",
                      "--consonance-weight",
+                     "--recall-chord-weight",
                      "--forecast-steps",
                      "--summary-into",
                      "--json",
@@ -312,6 +314,8 @@ int judge_accompaniment(std::span<char* const> argv) {
     tuning.credible_share = args.number_or("--credible-share", tuning.credible_share, 0, 1);
     tuning.consonance_weight =
         args.number_or("--consonance-weight", tuning.consonance_weight, 0, 4);
+    tuning.recall_chord_weight =
+        args.number_or("--recall-chord-weight", tuning.recall_chord_weight, 1, 1000);
     tuning.forecast_steps = static_cast<int>(
         args.number_or("--forecast-steps", tuning.forecast_steps, 1, 4 * music::kStepsPerBar + 1));
 
@@ -454,7 +458,8 @@ int judge_accompaniment(std::span<char* const> argv) {
            << "The chooser's tuning was chosen on the validation part (`--part validation`, "
               "sweeping `--change-cost`, `--model-weight`, `--recall-weight`, `--hold-weight`, "
               "`--evidence-weight`, `--song-prior`, `--song-from`, `--song-horizon`, "
-              "`--credible-share`, `--forecast-steps` and `--consonance-weight`, and "
+              "`--credible-share`, `--forecast-steps`, `--consonance-weight` and "
+              "`--recall-chord-weight`, and "
               "the bundled tunes beside it), never on the test part: evidence weight "
            << fixed(tuning.evidence_weight, 2) << ", hold weight " << fixed(tuning.hold_weight, 2)
            << ", model weight β " << fixed(tuning.model_weight, 2) << ", recall weight "
@@ -465,7 +470,9 @@ int judge_accompaniment(std::span<char* const> argv) {
            << " (a change goes only to a chord at least that share as likely as the likeliest), "
               "consonance weight "
            << fixed(tuning.consonance_weight, 2) << " (for a choice under " << tuning.forecast_steps
-           << " steps ahead). Strokes and corrections over all songs:\n\n"
+           << " steps ahead), recall chord weight " << fixed(tuning.recall_chord_weight, 1)
+           << " (the chord struck with a recalled bar before). Strokes and corrections over all "
+              "songs:\n\n"
            << "| engine row | strokes | corrective strokes |\n|---|---:|---:|\n";
     for (std::size_t r = 0; r < engines.size(); ++r)
         report << "| " << rows[r].name << " | " << rows[r].strokes << " | " << rows[r].corrections

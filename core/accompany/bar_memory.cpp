@@ -12,11 +12,12 @@ bool silent(const music::BarTokens& bar) noexcept {
 
 } // namespace
 
-bool BarMemory::alike(const music::BarTokens& a, const music::BarTokens& b) noexcept {
+bool BarMemory::alike(const music::BarTokens& a, const music::BarTokens& b, int steps) noexcept {
+    const int n = std::clamp(steps, 0, music::kStepsPerBar);
     int same = 0;
-    for (std::size_t s = 0; s < a.size(); ++s)
+    for (std::size_t s = 0; s < static_cast<std::size_t>(n); ++s)
         same += a[s] == b[s] ? 1 : 0;
-    return same >= kAlikeSteps;
+    return same >= n - (music::kStepsPerBar - kAlikeSteps) * n / music::kStepsPerBar;
 }
 
 void BarMemory::clear() noexcept {
@@ -24,8 +25,9 @@ void BarMemory::clear() noexcept {
     count_ = 0;
 }
 
-void BarMemory::remember(const music::BarTokens& bar, bool opens_phrase) noexcept {
-    bars_[next_] = {bar, opens_phrase};
+void BarMemory::remember(const music::BarTokens& bar, bool opens_phrase,
+                         std::optional<music::Chord> chord) noexcept {
+    bars_[next_] = {bar, opens_phrase, chord};
     next_ = (next_ + 1) % capacity;
     count_ = std::min(count_ + 1, capacity);
 }
@@ -34,20 +36,32 @@ const BarMemory::Entry& BarMemory::at(std::size_t age) const noexcept {
     return bars_[(next_ + capacity - 1 - age) % capacity];
 }
 
-std::optional<music::BarTokens>
-BarMemory::recall_after(const music::BarTokens& last) const noexcept {
-    if (silent(last))
-        return std::nullopt;
+const BarMemory::Entry* BarMemory::successor_of(const music::BarTokens& last,
+                                                int heard) const noexcept {
+    if (silent(last) || heard < kMinHeardSteps)
+        return nullptr;
     // A candidate needs a successor in the same phrase: the newest bar has none yet.
     for (std::size_t age = 1; age < count_; ++age) {
         const Entry& candidate = at(age);
         const Entry& successor = at(age - 1);
         if (successor.opens_phrase || silent(candidate.tokens))
             continue;
-        if (alike(candidate.tokens, last))
-            return successor.tokens;
+        if (alike(candidate.tokens, last, heard))
+            return &successor;
     }
-    return std::nullopt;
+    return nullptr;
+}
+
+std::optional<music::BarTokens> BarMemory::recall_after(const music::BarTokens& last,
+                                                        int heard) const noexcept {
+    const Entry* e = successor_of(last, heard);
+    return e != nullptr ? std::optional<music::BarTokens>(e->tokens) : std::nullopt;
+}
+
+std::optional<music::Chord> BarMemory::recall_chord_after(const music::BarTokens& last,
+                                                          int heard) const noexcept {
+    const Entry* e = successor_of(last, heard);
+    return e != nullptr ? e->chord : std::nullopt;
 }
 
 } // namespace duet::accompany

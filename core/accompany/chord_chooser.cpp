@@ -66,6 +66,8 @@ ChordChooser::ChordChooser(const ChooserTuning& tuning, const HarmonyModel& harm
     tuning_.song_from = finite_in(tuning.song_from, d.song_from, 0.0, 64.0);
     tuning_.credible_share = finite_in(tuning.credible_share, d.credible_share, 0.0, 1.0);
     tuning_.consonance_weight = finite_in(tuning.consonance_weight, d.consonance_weight, 0.0, 4.0);
+    tuning_.recall_chord_weight =
+        finite_in(tuning.recall_chord_weight, d.recall_chord_weight, 1.0, 1.0e3);
     tuning_.forecast_steps = std::clamp(tuning.forecast_steps, 1, 4 * music::kStepsPerBar + 1);
     harmony_.chord_tone_share = finite_in(harmony.chord_tone_share, 0.7, 0.25, 0.99);
     const double a = harmony_.chord_tone_share;
@@ -101,6 +103,7 @@ void ChordChooser::reset() noexcept {
     heard_ = false;
     expected_.reset();
     expected_next_.reset();
+    recalled_next_.reset();
     mismatches_ = 0;
     last_heard_ = music::kRest;
     song_pcs_.fill(0.0);
@@ -109,6 +112,10 @@ void ChordChooser::reset() noexcept {
 
 void ChordChooser::expect_next_bar(const std::optional<music::BarTokens>& tokens) noexcept {
     expected_next_ = tokens;
+}
+
+void ChordChooser::expect_next_chord(std::optional<music::Chord> chord) noexcept {
+    recalled_next_ = model::valid_chord(chord);
 }
 
 void ChordChooser::anticipate(Belief& b, const std::optional<music::BarTokens>& bar,
@@ -120,8 +127,8 @@ void ChordChooser::anticipate(Belief& b, const std::optional<music::BarTokens>& 
         emit(b, (*bar)[static_cast<std::size_t>(s)], recall_in_, recall_out_);
 }
 
-void ChordChooser::transition(Belief& b, int into_step,
-                              const model::ChordProbabilities* bar_prior) const noexcept {
+void ChordChooser::transition(Belief& b, int into_step, const model::ChordProbabilities* bar_prior,
+                              std::optional<music::Chord> recalled) const noexcept {
     const double q = finite_in(
         harmony_.change_at[static_cast<std::size_t>(std::clamp(into_step, 0, 15))], 0.0, 0.0, 1.0);
     Belief next{};
@@ -135,6 +142,8 @@ void ChordChooser::transition(Belief& b, int into_step,
             const double p = std::isfinite((*bar_prior)[c]) ? double((*bar_prior)[c]) : 0.0;
             next[c] *= std::pow(std::max(p, kProbabilityFloor), tuning_.model_weight);
         }
+    if (into_step == 0 && recalled)
+        next[static_cast<std::size_t>(music::index(*recalled))] *= tuning_.recall_chord_weight;
     normalise(next);
     b = next;
 }
@@ -150,11 +159,12 @@ void ChordChooser::observe(Belief& b, music::Token token, bool held) const noexc
 
 void ChordChooser::enter(int step, const model::ChordProbabilities* bar_prior) noexcept {
     step_ = std::clamp(step, 0, music::kStepsPerBar - 1);
-    transition(belief_, step_, bar_prior);
+    transition(belief_, step_, bar_prior, step_ == 0 ? recalled_next_ : std::nullopt);
     heard_ = false;
     if (step_ == 0) {
         expected_ = expected_next_;
         expected_next_.reset();
+        recalled_next_.reset();
         mismatches_ = 0;
     }
 }
@@ -181,8 +191,9 @@ model::ChordProbabilities ChordChooser::forecast(int ahead,
     const int steps = std::clamp(ahead, 0, 4 * music::kStepsPerBar);
     for (int i = 1; i <= steps; ++i) {
         const int into = (step_ + i) % music::kStepsPerBar;
-        transition(b, into,
-                   into == 0 && step_ + i == music::kStepsPerBar ? next_bar_prior : nullptr);
+        const bool next_line = into == 0 && step_ + i == music::kStepsPerBar;
+        transition(b, into, next_line ? next_bar_prior : nullptr,
+                   next_line ? recalled_next_ : std::nullopt);
     }
     observe(b, also, false);
     // What the passage played before says is coming, where it is known.

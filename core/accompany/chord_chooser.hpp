@@ -61,6 +61,14 @@ struct ChooserTuning {
     /// heard far ahead, at the robot's lead, it lowered them, so a forecast does not hear it
     /// (docs/model-report.md). 0: not heard.
     double consonance_weight = 0.15;
+    /// How much more likely the chord struck with a recalled bar the time before
+    /// (expect_next_chord) is made at that bar's line: its probability is multiplied by this (1:
+    /// not heard). A passage played again tends to get the chords it got before. Chosen on the
+    /// validation songs (1, 2, 4, 8): at 2, strict accuracy on the bundled tunes 69.5 → 73.1 % at
+    /// lead 0 and 54.7 → 57.2 % at the robot's lead, POP909's unchanged but for 26.2 → 26.6 % at
+    /// the robot's lead; note-in-chord within 0.003 everywhere. Larger weights chased the first
+    /// time's mistakes (docs/model-report.md).
+    double recall_chord_weight = 2.0;
 };
 
 /// Chooses the chord to strike from what has been heard, sixteenth by sixteenth: the forward
@@ -100,6 +108,9 @@ public:
     /// BarMemory), or none. From that bar line on, a choice for a step also hears the expected
     /// sixteenths from that step to the end of its half bar, each with recall_weight.
     void expect_next_bar(const std::optional<music::BarTokens>& tokens) noexcept;
+    /// The chord struck with that bar the time before (BarMemory::recall_chord_after), or none:
+    /// at the next bar line it weighs in with recall_chord_weight.
+    void expect_next_chord(std::optional<music::Chord> chord) noexcept;
     [[nodiscard]] bool expecting() const noexcept { return expected_.has_value(); }
     static constexpr int kRecallMismatches = 2;
 
@@ -132,8 +143,9 @@ public:
 
 private:
     using Belief = std::array<double, music::kChordCount>;
-    void transition(Belief& b, int into_step,
-                    const model::ChordProbabilities* bar_prior) const noexcept;
+    /// Into `into_step`; at a bar line with the model's `bar_prior` and the `recalled` chord.
+    void transition(Belief& b, int into_step, const model::ChordProbabilities* bar_prior,
+                    std::optional<music::Chord> recalled = std::nullopt) const noexcept;
     /// One heard sixteenth; `held`: it holds the pitch class of the one before.
     void observe(Belief& b, music::Token token, bool held) const noexcept;
     /// The recalled sixteenths of `bar` (current or next) from `step` to the end of its half bar.
@@ -146,6 +158,7 @@ private:
     double hold_in_ = 1.0, hold_out_ = 1.0;     ///< the same for a sixteenth that holds a note
     music::Token last_heard_ = music::kRest;    ///< the step heard before
     std::optional<music::BarTokens> expected_, expected_next_;
+    std::optional<music::Chord> recalled_next_;
     int mismatches_ = 0;
     /// The expected sixteenths a chord struck on each step sounds before the harmony changes.
     std::array<double, music::kStepsPerBar> remaining_{};

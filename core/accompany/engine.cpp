@@ -249,6 +249,7 @@ void Engine::start_phrase(double time) noexcept {
     melody_.clear();
     key_estimator_.clear();
     key_ = settings_.key.value_or(music::Key{});
+    downbeats_ = {};
     bar_ = pickup > 0.0 ? 0 : 1;
     first_bar_ = bar_;
     detected_pickup_ = 0.0;
@@ -471,8 +472,10 @@ void Engine::decide(std::int64_t frame) noexcept {
     }
     model::ChordModel& m = active_model();
     r.used_lstm = &m == lstm_;
-    if (settings_.harmony == Harmony::listen)
-        chooser_.expect_next_bar(memory_.recall_after(pushed_));
+    if (settings_.harmony == Harmony::listen) {
+        chooser_.expect_next_bar(memory_.recall_after(pushed_, r.steps_seen));
+        chooser_.expect_next_chord(memory_.recall_chord_after(pushed_, r.steps_seen));
+    }
     r.tokens = pushed_;
     r.played = !is_rest_bar(pushed_) && bar_ >= 1; // bar 1 has no chord, after a pickup neither
     r.probabilities = m.probabilities();
@@ -626,11 +629,17 @@ void Engine::commit_stroke(std::size_t index, std::int64_t frame) noexcept {
     held_chord_ = chord;
     if (strokes_bar_ == bar_)
         current_chord_ = chord;
+    if (s.step == 0 && !s.correction)
+        downbeats_[static_cast<std::size_t>(strokes_bar_ & 1)] = {strokes_bar_, chord};
 }
 
 void Engine::start_next_bar() noexcept {
     if (settings_.harmony == Harmony::listen) {
-        memory_.remember(heard_tokens_, bar_ == first_bar_);
+        // The bar is remembered with the chord struck on its downbeat, so that the passage,
+        // played again, is played with it again.
+        const DownbeatChord& d = downbeats_[static_cast<std::size_t>(bar_ & 1)];
+        memory_.remember(heard_tokens_, bar_ == first_bar_,
+                         d.bar == bar_ ? std::optional<music::Chord>(d.chord) : std::nullopt);
         heard_tokens_ = {};
     }
     ++bar_;

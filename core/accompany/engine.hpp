@@ -263,6 +263,13 @@ private:
     double downbeat_onset_ = -kNoTime; ///< the human's downbeat note-on for stroke 0, s
     music::Token downbeat_token_ = music::kRest;
     std::optional<music::Chord> held_chord_;
+    /// The chord struck on a bar's downbeat, for the bar memory (by bar parity: with a lead the
+    /// next bar's comes before this one ends).
+    struct DownbeatChord {
+        int bar = -1;
+        music::Chord chord{};
+    };
+    std::array<DownbeatChord, 2> downbeats_{};
     std::uint64_t rechosen_ = 0, corrections_total_ = 0;
     // Strokes cued ahead and not yet sounding, and this period's retimes of them.
     std::array<CuedStroke, kMaxCued> cued_{};

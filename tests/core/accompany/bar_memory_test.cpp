@@ -53,6 +53,40 @@ TEST(BarMemory, APhraseBreakIsNoSuccessionAndSilenceIsNoBar) {
     EXPECT_FALSE(memory.recall_after(silent));
 }
 
+TEST(BarMemory, RecallsTheChordRememberedWithTheBarThatFollowed) {
+    BarMemory memory;
+    memory.remember(kBar1, true, music::Chord::C);
+    memory.remember(kBar2, false, music::Chord::G);
+    memory.remember(kBar3, false); // no chord fitted it
+    EXPECT_EQ(memory.recall_chord_after(kBar1), music::Chord::G);
+    EXPECT_EQ(memory.recall_chord_after(kBar2), std::nullopt);
+    EXPECT_EQ(memory.recall_chord_after(kBar3), std::nullopt); // nothing followed it yet
+    // The latest wins, with its chord.
+    memory.remember(kBar1, false, music::Chord::C);
+    memory.remember(kBar2, false, music::Chord::Em);
+    EXPECT_EQ(memory.recall_chord_after(kBar1), music::Chord::Em);
+}
+
+TEST(BarMemory, ABarHeardInPartIsRecalledByWhatWasHeard) {
+    // A decision made ahead knows only the first steps of the bar: E E F and the G not yet
+    // played (held F). Alike over the twelve heard (at most one of them differing), it recalls
+    // what followed E E F G; all sixteen read together (four differ) would not.
+    BarMemory memory;
+    memory.remember(kBar1, true);
+    memory.remember(kBar2, false, music::Chord::G);
+    music::BarTokens partial = quarters(5, 5, 6, 6);
+    EXPECT_FALSE(memory.recall_after(partial));
+    EXPECT_EQ(memory.recall_after(partial, 12), kBar2);
+    EXPECT_EQ(memory.recall_chord_after(partial, 12), music::Chord::G);
+    partial[1] = 12;
+    EXPECT_EQ(memory.recall_after(partial, 12), kBar2); // one of twelve may differ ...
+    partial[5] = 12;
+    EXPECT_FALSE(memory.recall_after(partial, 12)); // ... not two
+    // Under half a bar heard says too little.
+    EXPECT_FALSE(memory.recall_after(kBar1, BarMemory::kMinHeardSteps - 1));
+    EXPECT_EQ(memory.recall_after(kBar1, BarMemory::kMinHeardSteps), kBar2);
+}
+
 TEST(BarMemory, KeepsTheLastBarsOnly) {
     BarMemory memory;
     memory.remember(kBar1, true);

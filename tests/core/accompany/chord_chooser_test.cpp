@@ -128,6 +128,38 @@ TEST(ChordChooser, ANearChoiceWeighsConsonanceToBreakATieOfSharedNotes) {
     EXPECT_EQ(told(only({{Chord::F, 0.5f}, {Chord::Am, 0.5f}})).choose(std::nullopt), Chord::F);
 }
 
+TEST(ChordChooser, TheChordRecalledWithABarWeighsInAtItsLine) {
+    // Every chord as likely, a change at every bar line to any other: with recall_chord_weight 4
+    // the recalled Dm is 4 / (4 + 6) = 0.4 at the next bar line, each other 0.1, in the forecast
+    // across it and once there. The bar line after it has forgotten it: each chord is a change
+    // from the six others, Dm 0.6 / 6 = 0.1 and each other 0.9 / 6 = 0.15 (heard again, Dm
+    // would be 0.4 / 1.3).
+    ChooserTuning tuning = shares();
+    tuning.recall_chord_weight = 4.0;
+    ChordChooser chooser(tuning, bar_changes(1.0));
+    for (int step = 0; step < music::kStepsPerBar; ++step)
+        chooser.enter(step);
+    chooser.expect_next_chord(Chord::Dm);
+    EXPECT_NEAR(chooser.forecast(1)[at(Chord::Dm)], 0.4, 1e-6);
+    EXPECT_NEAR(chooser.forecast(1)[at(Chord::G)], 0.1, 1e-6);
+    EXPECT_NEAR(chooser.forecast(0)[at(Chord::Dm)], 1.0 / 7.0, 1e-6); // not before the line
+    chooser.enter(0);
+    EXPECT_NEAR(chooser.forecast()[at(Chord::Dm)], 0.4, 1e-6);
+    for (int step = 1; step < music::kStepsPerBar; ++step)
+        chooser.enter(step);
+    chooser.enter(0);
+    EXPECT_NEAR(chooser.forecast()[at(Chord::Dm)], 0.1, 1e-6);
+    EXPECT_NEAR(chooser.forecast()[at(Chord::G)], 0.15, 1e-6);
+    // Weight 1: not heard.
+    ChooserTuning deaf = shares();
+    deaf.recall_chord_weight = 1.0;
+    ChordChooser plain(deaf, bar_changes(1.0));
+    for (int step = 0; step < music::kStepsPerBar; ++step)
+        plain.enter(step);
+    plain.expect_next_chord(Chord::Dm);
+    EXPECT_NEAR(plain.forecast(1)[at(Chord::Dm)], 1.0 / 7.0, 1e-6);
+}
+
 TEST(ChordChooser, FarAheadTheMelodysOwnPitchClassesWeighIn) {
     // 16 sixteenths of C heard: with song_prior 32 the song's histogram weighs 16 / 48 = 1/3 far
     // ahead, so w(C) = (2/3) / 12 + 1/3 = 7/18 and every other class 1/18. Under G (G B D, whose
