@@ -134,12 +134,17 @@ TEST(ChordChooser, TheChordRecalledWithABarWeighsInAtItsLine) {
     // across it and once there. The bar line after it has forgotten it: each chord is a change
     // from the six others, Dm 0.6 / 6 = 0.1 and each other 0.9 / 6 = 0.15 (heard again, Dm
     // would be 0.4 / 1.3).
-    ChooserTuning tuning = shares();
-    tuning.recall_chord_weight = 4.0;
-    ChordChooser chooser(tuning, bar_changes(1.0));
-    for (int step = 0; step < music::kStepsPerBar; ++step)
-        chooser.enter(step);
-    chooser.expect_next_chord(Chord::Dm);
+    // A chooser with that weight at the last step of a bar, hearing nothing, told of Dm.
+    const auto at_bar_end = [](double weight) {
+        ChooserTuning tuning = shares();
+        tuning.recall_chord_weight = weight;
+        ChordChooser chooser(tuning, bar_changes(1.0));
+        for (int step = 0; step < music::kStepsPerBar; ++step)
+            chooser.enter(step);
+        chooser.expect_next_chord(Chord::Dm);
+        return chooser;
+    };
+    ChordChooser chooser = at_bar_end(4.0);
     EXPECT_NEAR(chooser.forecast(1)[at(Chord::Dm)], 0.4, 1e-6);
     EXPECT_NEAR(chooser.forecast(1)[at(Chord::G)], 0.1, 1e-6);
     EXPECT_NEAR(chooser.forecast(0)[at(Chord::Dm)], 1.0 / 7.0, 1e-6); // not before the line
@@ -151,13 +156,7 @@ TEST(ChordChooser, TheChordRecalledWithABarWeighsInAtItsLine) {
     EXPECT_NEAR(chooser.forecast()[at(Chord::Dm)], 0.1, 1e-6);
     EXPECT_NEAR(chooser.forecast()[at(Chord::G)], 0.15, 1e-6);
     // Weight 1: not heard.
-    ChooserTuning deaf = shares();
-    deaf.recall_chord_weight = 1.0;
-    ChordChooser plain(deaf, bar_changes(1.0));
-    for (int step = 0; step < music::kStepsPerBar; ++step)
-        plain.enter(step);
-    plain.expect_next_chord(Chord::Dm);
-    EXPECT_NEAR(plain.forecast(1)[at(Chord::Dm)], 1.0 / 7.0, 1e-6);
+    EXPECT_NEAR(at_bar_end(1.0).forecast(1)[at(Chord::Dm)], 1.0 / 7.0, 1e-6);
 }
 
 TEST(ChordChooser, FarAheadTheMelodysOwnPitchClassesWeighIn) {
