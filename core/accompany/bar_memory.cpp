@@ -36,10 +36,10 @@ const BarMemory::Entry& BarMemory::at(std::size_t age) const noexcept {
     return bars_[(next_ + capacity - 1 - age) % capacity];
 }
 
-const BarMemory::Entry* BarMemory::successor_of(const music::BarTokens& last,
-                                                int heard) const noexcept {
+std::optional<BarMemory::Recalled> BarMemory::recall(const music::BarTokens& last,
+                                                     int heard) const noexcept {
     if (silent(last) || heard < kMinHeardSteps)
-        return nullptr;
+        return std::nullopt;
     // A candidate needs a successor in the same phrase: the newest bar has none yet.
     for (std::size_t age = 1; age < count_; ++age) {
         const Entry& candidate = at(age);
@@ -47,21 +47,9 @@ const BarMemory::Entry* BarMemory::successor_of(const music::BarTokens& last,
         if (successor.opens_phrase || silent(candidate.tokens))
             continue;
         if (alike(candidate.tokens, last, heard))
-            return &successor;
+            return Recalled{successor.tokens, successor.chord};
     }
-    return nullptr;
-}
-
-std::optional<music::BarTokens> BarMemory::recall_after(const music::BarTokens& last,
-                                                        int heard) const noexcept {
-    const Entry* e = successor_of(last, heard);
-    return e != nullptr ? std::optional<music::BarTokens>(e->tokens) : std::nullopt;
-}
-
-std::optional<music::Chord> BarMemory::recall_chord_after(const music::BarTokens& last,
-                                                          int heard) const noexcept {
-    const Entry* e = successor_of(last, heard);
-    return e != nullptr ? e->chord : std::nullopt;
+    return std::nullopt;
 }
 
 } // namespace duet::accompany

@@ -28,15 +28,16 @@ public:
     /// `chord`: the chord struck on its downbeat, if one was.
     void remember(const music::BarTokens& bar, bool opens_phrase,
                   std::optional<music::Chord> chord = std::nullopt) noexcept;
+    /// What a recall brings back: the bar that followed, and the chord remembered with it.
+    struct Recalled {
+        music::BarTokens tokens{};
+        std::optional<music::Chord> chord;
+    };
     /// The bar that followed, in the same phrase, the most recent remembered bar alike to `last`
-    /// and not silent, if any; with `heard` under 16, `last` is known only in its first `heard`
-    /// steps, which must be alike (kMinHeardSteps or more).
-    [[nodiscard]] std::optional<music::BarTokens>
-    recall_after(const music::BarTokens& last, int heard = music::kStepsPerBar) const noexcept;
-    /// The chord remembered with that same bar, if any.
-    [[nodiscard]] std::optional<music::Chord>
-    recall_chord_after(const music::BarTokens& last,
-                       int heard = music::kStepsPerBar) const noexcept;
+    /// and not silent, with its chord, if any; with `heard` under 16, `last` is known only in its
+    /// first `heard` steps, which must be alike (kMinHeardSteps or more).
+    [[nodiscard]] std::optional<Recalled> recall(const music::BarTokens& last,
+                                                 int heard = music::kStepsPerBar) const noexcept;
     [[nodiscard]] std::size_t size() const noexcept { return count_; }
     /// At least kAlikeSteps of the two bars' tokens are equal; of their first `steps` only, all
     /// but 2 × steps / 16 of them (rounded down).
@@ -50,8 +51,6 @@ private:
         std::optional<music::Chord> chord;
     };
     [[nodiscard]] const Entry& at(std::size_t age) const noexcept; ///< 0: the newest
-    /// The entry recall_after() recalls, or null.
-    [[nodiscard]] const Entry* successor_of(const music::BarTokens& last, int heard) const noexcept;
 
     std::array<Entry, capacity> bars_{};
     std::size_t next_ = 0; ///< where the next bar goes

@@ -108,7 +108,7 @@ public:
     /// BarMemory), or none. From that bar line on, a choice for a step also hears the expected
     /// sixteenths from that step to the end of its half bar, each with recall_weight.
     void expect_next_bar(const std::optional<music::BarTokens>& tokens) noexcept;
-    /// The chord struck with that bar the time before (BarMemory::recall_chord_after), or none:
+    /// The chord struck with that bar the time before (BarMemory::recall), or none:
     /// at the next bar line it weighs in with recall_chord_weight.
     void expect_next_chord(std::optional<music::Chord> chord) noexcept;
     [[nodiscard]] bool expecting() const noexcept { return expected_.has_value(); }

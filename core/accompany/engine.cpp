@@ -473,8 +473,9 @@ void Engine::decide(std::int64_t frame) noexcept {
     model::ChordModel& m = active_model();
     r.used_lstm = &m == lstm_;
     if (settings_.harmony == Harmony::listen) {
-        chooser_.expect_next_bar(memory_.recall_after(pushed_, r.steps_seen));
-        chooser_.expect_next_chord(memory_.recall_chord_after(pushed_, r.steps_seen));
+        const std::optional<BarMemory::Recalled> recalled = memory_.recall(pushed_, r.steps_seen);
+        chooser_.expect_next_bar(recalled ? std::optional(recalled->tokens) : std::nullopt);
+        chooser_.expect_next_chord(recalled ? recalled->chord : std::nullopt);
     }
     r.tokens = pushed_;
     r.played = !is_rest_bar(pushed_) && bar_ >= 1; // bar 1 has no chord, after a pickup neither

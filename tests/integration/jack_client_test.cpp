@@ -125,7 +125,8 @@ TEST(JackClient, TimesItsCallbacksWorkApartFromWaiting) {
     EXPECT_LE(timing.late_by_itself, timing.wall.over_period);
     // Each is kept with its time (on the steady clock, within the test) and its two lengths: the
     // working one among them, two periods of work.
-    ASSERT_EQ(timing.latest_late.size(), std::min<std::size_t>(timing.late_by_itself, 64));
+    ASSERT_EQ(timing.latest_late.size(),
+              std::min<std::size_t>(timing.late_by_itself, Client::kLateKept));
     bool working_one = false;
     for (const LateCallback& late : timing.latest_late) {
         EXPECT_GT(late.began, before);
