@@ -196,6 +196,19 @@ int run_headless(const Arguments& args) {
             for (const jack::LateCallback& late : t.latest_late)
                 std::printf("late: %s: at %.6f s, work %.3f ms, wall %.3f ms\n", name.c_str(),
                             late.began, late.work * 1e3, late.wall * 1e3);
+        // The cycles each client did not run (the latest of them), on the take's clock: MIDI
+        // that reached a client only in them never came to it.
+        for (const auto& [name, t] : timings) {
+            std::printf("skipped: %s: %llu times, %llu frames\n", name.c_str(),
+                        static_cast<unsigned long long>(t.skips),
+                        static_cast<unsigned long long>(t.frames_skipped));
+            for (const jack::SkippedCycles& skip : t.latest_skips) {
+                const auto since = static_cast<std::int32_t>(skip.from - result.take.start_frame);
+                std::printf("skip: %s: at %.6f s of the take, %u frames, noticed at %.6f s\n",
+                            name.c_str(), since / result.take.sample_rate, skip.frames,
+                            skip.noticed);
+            }
+        }
         std::printf("wrote %s\nwrote %s\n", result.files.midi.string().c_str(),
                     result.files.json.string().c_str());
         if (!result.files.wav.empty())

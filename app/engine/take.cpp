@@ -169,6 +169,7 @@ RecordedTake TakeRecorder::take(jack_nframes_t start) {
     rehearsal_.poll(); // the plugins' latest messages
     RecordedTake take;
     take.sample_rate = melody_.client().sample_rate();
+    take.start_frame = start;
     notes(start, take.melody, take.chords);
     take.still_sounding = sounding_at_end(melody_events_) + sounding_at_end(chord_events_);
     if (const host::JackInstance* meter = rehearsal_.meter())

@@ -32,6 +32,8 @@ struct RecordedTake {
     /// its retimes and those that came too late ...), by symbol.
     std::map<std::string, float> robot;
     double sample_rate = 48000.0;
+    /// The JACK frame the take's times count from (a frame time: it wraps at 2^32).
+    jack_nframes_t start_frame = 0;
     double bpm = 90.0;
     int beats_per_bar = 4;
     std::string melody_source;

@@ -126,6 +126,7 @@ CallbackTimes Client::CallbackClock::read(std::uint64_t calls) const noexcept {
 int Client::on_process(jack_nframes_t frames, void* self) noexcept {
     auto* client = static_cast<Client*>(self);
     const auto began = std::chrono::steady_clock::now();
+    client->note_skip(jack_last_frame_time(client->client_), frames, began);
     const long switches_before = voluntary_switches();
     const std::uint64_t cpu_began = thread_cpu_ns();
     client->handler_->process(frames);
@@ -161,6 +162,28 @@ int Client::on_process(jack_nframes_t frames, void* self) noexcept {
     return 0;
 }
 
+void Client::note_skip(jack_nframes_t start, jack_nframes_t frames,
+                       std::chrono::steady_clock::time_point began) noexcept {
+    // Frame times wrap at 2^32: the distance is taken modulo it. A callback that begins before
+    // the last one's end (the server's estimate stepped back) is no skip.
+    const jack_nframes_t ahead = start - next_frame_;
+    const bool skipped = ran_ && ahead != 0 && ahead < (jack_nframes_t{1} << 31);
+    if (skipped) {
+        const std::uint64_t n = skips_.load(std::memory_order_relaxed);
+        SkipRecord& r = skip_log_[n % kSkipsKept];
+        r.from.store(next_frame_, std::memory_order_relaxed);
+        r.frames.store(ahead, std::memory_order_relaxed);
+        r.noticed_ns.store(
+            std::chrono::duration_cast<std::chrono::nanoseconds>(began.time_since_epoch()).count(),
+            std::memory_order_relaxed);
+        frames_skipped_.store(frames_skipped_.load(std::memory_order_relaxed) + ahead,
+                              std::memory_order_relaxed);
+        skips_.store(n + 1, std::memory_order_release);
+    }
+    next_frame_ = start + frames;
+    ran_ = true;
+}
+
 ProcessTiming Client::process_timing() const {
     ProcessTiming timing;
     timing.calls = calls_.load(std::memory_order_acquire);
@@ -176,6 +199,16 @@ ProcessTiming Client::process_timing() const {
             {static_cast<double>(r.began_ns.load(std::memory_order_relaxed)) * 1e-9,
              static_cast<double>(r.work_ns.load(std::memory_order_relaxed)) * 1e-9,
              static_cast<double>(r.wall_ns.load(std::memory_order_relaxed)) * 1e-9});
+    }
+    timing.skips = skips_.load(std::memory_order_acquire);
+    timing.frames_skipped = frames_skipped_.load(std::memory_order_relaxed);
+    const std::uint64_t skips_kept = std::min<std::uint64_t>(timing.skips, kSkipsKept);
+    timing.latest_skips.reserve(skips_kept);
+    for (std::uint64_t i = timing.skips - skips_kept; i < timing.skips; ++i) {
+        const SkipRecord& r = skip_log_[i % kSkipsKept];
+        timing.latest_skips.push_back(
+            {r.from.load(std::memory_order_relaxed), r.frames.load(std::memory_order_relaxed),
+             static_cast<double>(r.noticed_ns.load(std::memory_order_relaxed)) * 1e-9});
     }
     return timing;
 }
@@ -232,6 +265,7 @@ void Client::activate(ProcessHandler& handler) {
     if (active_)
         throw JackError(describe() + " is already active");
     handler_ = &handler;
+    ran_ = false;
     period_ns_per_frame_ = 1e9 / static_cast<double>(sample_rate());
     if (jack_set_process_callback(client_, &Client::on_process, this) != 0)
         throw JackError(describe() + " cannot set its process callback");

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <atomic>
+#include <chrono>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -54,6 +55,16 @@ struct LateCallback {
     double wall = 0.0;  ///< s, by the wall clock
 };
 
+/// Cycles a client did not run: the server started them while it was still in an earlier
+/// callback, or it was kept from its turn (a cycle the server gave up, the machine stalled), so
+/// its next callback began further on than its last one ended. MIDI that reached its inputs
+/// only in those cycles never came to it.
+struct SkippedCycles {
+    jack_nframes_t from = 0;   ///< the first frame not run (a frame time: it wraps at 2^32)
+    jack_nframes_t frames = 0; ///< how many frames from there
+    double noticed = 0.0;      ///< s on std::chrono::steady_clock: the callback after them began
+};
+
 /// How long a client's process callbacks took since it was activated, two ways:
 /// - `wall`: by the wall clock from their first line to their last, time the thread was not
 ///   running (preempted, or its virtual CPU stalled) included;
@@ -73,6 +84,11 @@ struct ProcessTiming {
     /// beside what else the machine did then. Read while the client runs, a record being written
     /// over at that moment may mix two callbacks; read after deactivate() they are exact.
     std::vector<LateCallback> latest_late;
+    /// Times the client's callbacks skipped cycles, and the frames skipped in all.
+    std::uint64_t skips = 0;
+    std::uint64_t frames_skipped = 0;
+    /// The latest skips (at most Client::kSkipsKept), oldest first, read as latest_late is.
+    std::vector<SkippedCycles> latest_skips;
 };
 
 /// A JACK client: opened on construction (never starting a server), closed on destruction.
@@ -84,6 +100,8 @@ class Client {
 public:
     /// Late-by-itself callbacks whose times are kept (ProcessTiming::latest_late).
     static constexpr std::size_t kLateKept = 64;
+    /// Skips whose frames are kept (ProcessTiming::latest_skips).
+    static constexpr std::size_t kSkipsKept = 1024;
 
     /// Opens client `name` on server `server` (empty: the default server, or $JACK_DEFAULT_SERVER).
     /// Throws JackError naming both when the server is not running or refuses the client.
@@ -178,9 +196,24 @@ private:
         std::atomic<std::uint64_t> wall_ns{0};
     };
     std::array<LateRecord, kLateKept> late_log_{};
+    /// Where the last callback's period ended, to tell a skip by (process thread only).
+    jack_nframes_t next_frame_ = 0;
+    bool ran_ = false;
+    std::atomic<std::uint64_t> skips_{0};
+    std::atomic<std::uint64_t> frames_skipped_{0};
+    /// The latest skips, a ring indexed by their count.
+    struct SkipRecord {
+        std::atomic<jack_nframes_t> from{0};
+        std::atomic<jack_nframes_t> frames{0};
+        std::atomic<std::int64_t> noticed_ns{0};
+    };
+    std::array<SkipRecord, kSkipsKept> skip_log_{};
     CallbackClock wall_;
     CallbackClock work_;
     static int on_process(jack_nframes_t frames, void* self) noexcept;
+    /// Counts a skip when this period, beginning at `start`, is not where the last one ended.
+    void note_skip(jack_nframes_t start, jack_nframes_t frames,
+                   std::chrono::steady_clock::time_point began) noexcept;
     std::array<char, 256> shutdown_reason_{}; // written by on_shutdown before alive_ turns false
 };
 

@@ -135,6 +135,19 @@ TEST(JackClient, TimesItsCallbacksWorkApartFromWaiting) {
         working_one = working_one || late.work >= 2.0 * period;
     }
     EXPECT_TRUE(working_one);
+    // Working two periods, the client was still in its callback when the next cycles began: it
+    // skipped them, and each skip kept is whole periods, noticed within the test.
+    EXPECT_GE(timing.skips, 1u);
+    ASSERT_EQ(timing.latest_skips.size(), std::min<std::size_t>(timing.skips, Client::kSkipsKept));
+    std::uint64_t frames = 0;
+    for (const SkippedCycles& skip : timing.latest_skips) {
+        EXPECT_GE(skip.frames, client.buffer_size());
+        EXPECT_EQ(skip.frames % client.buffer_size(), 0u);
+        EXPECT_GT(skip.noticed, before);
+        EXPECT_LT(skip.noticed, after);
+        frames += skip.frames;
+    }
+    EXPECT_EQ(frames, timing.frames_skipped);
     // The rest did nothing: over 50 and more calls the mean work is about 2/50 of a period; and
     // each callback's CPU time lies within its wall time.
     EXPECT_LT(timing.work.mean, 0.2 * period);

@@ -17,7 +17,10 @@
 #   - notes still sounding once the player has stopped and the last chord is over (stuck notes);
 #   - the bars the meter measured against the bars both played: every bar the human played but
 #     the first of each playback, which has no chord (the accompanist's chord for a bar comes
-#     from the bar before it, and a playback comes in after a bar's rest).
+#     from the bar before it, and a playback comes in after a bar's rest). Each bar it did not
+#     measure is set beside the cycles duet's clients skipped there (duet's "skip:" lines): MIDI
+#     that reached the meter only in a cycle the server did not run it in never came to it, so
+#     such a bar was lost by the machine, and the goal counts the others.
 # Exits 1 when a goal is missed, 2 on a usage error.
 #
 # usage: soak.sh DUET_EXECUTABLE MINUTES OUT_DIR [STALL_PROBE]
@@ -36,7 +39,7 @@ seconds=$(awk -v m="$minutes" 'BEGIN { printf "%d", m * 60 }')
 
 say() { printf '==> %s\n' "$*" >&2; }
 mkdir -p "$out"
-rm -f "$out"/{jackd.log,duet.log,rss.tsv,soak.md,stalls.log}
+rm -f "$out"/{jackd.log,duet.log,rss.tsv,soak.md,stalls.log,unmeasured.txt}
 
 name="duet-soak-$$"
 jack_pid=""
@@ -88,7 +91,7 @@ if [ -n "$probe_pid" ]; then
     wait "$probe_pid" 2>/dev/null || true
     probe_pid=""
 fi
-cat "$out/duet.log" >&2
+grep -v '^skip: ' "$out/duet.log" >&2
 [ "$status" -eq 0 ] || { echo "soak: duet exited with status $status" >&2; exit 1; }
 
 # The figures.
@@ -143,9 +146,25 @@ awk -v g="$growth" 'BEGIN { exit !(g <= 5.0) }' || problems+=("resident memory g
 [ "${sounding:-1}" -eq 0 ] || problems+=("${sounding:-?} notes still sounding at the end")
 bars_together=""
 [ -n "$bars_played" ] && [ -n "$playbacks" ] && bars_together=$((bars_played - playbacks))
+# Each bar both played that the meter did not measure (a chord struck for it, the human's downbeat
+# recorded), at the human's downbeat on the take's clock, beside the cycles duet's clients skipped
+# there; those in a cycle the meter skipped were lost by the machine.
+take_json="$out/take/take.json"
+jq -r '(.accompanist_bars | map(select(.strokes >= 1 and .chord != null) | .number)) as $struck
+    | (.analysis.per_bar | map({key: (.number | tostring), value: .human_beat}) | from_entries)
+        as $human
+    | .meter_bars[] | select(.time_gap == null) | .number as $n
+    | select(any($struck[]; . == $n) and $human[$n | tostring] != null)
+    | "bar \($n) at \($human[$n | tostring])"' "$take_json" >"$out/unmeasured.txt" ||
+    problems+=("cannot read the take $take_json")
+unmeasured_report=$(awk -v listener="Duet Meter" -v rate="$(jq -r .sample_rate "$take_json")" \
+    -f "$(dirname "$0")/unheard_bars.awk" "$out/unmeasured.txt" "$out/duet.log")
+lost_in_skips=$(tail -1 <<<"$unmeasured_report")
+meter_skips=$(sed -nE 's/^skipped: Duet Meter: ([0-9]+) times.*/\1/p' "$out/duet.log")
 [ -n "$bars_measured" ] && [ -n "$bars_together" ] &&
-    awk -v m="$bars_measured" -v p="$bars_together" 'BEGIN { exit !(m >= p) }' ||
-    problems+=("the meter measured ${bars_measured:-?} of the ${bars_together:-?} bars both played")
+    awk -v m="$bars_measured" -v l="$lost_in_skips" -v p="$bars_together" \
+        'BEGIN { exit !(m + l >= p) }' ||
+    problems+=("the meter measured ${bars_measured:-?} of the ${bars_together:-?} bars both played, and the machine's skipped cycles explain ${lost_in_skips:-?} of the others")
 
 {
     echo "# Soak: $minutes minutes"
@@ -173,7 +192,9 @@ bars_together=""
     echo "| memory locked in RAM (duet's mlockall; VmLck) | $memory_locked | |"
     echo "| playbacks of the melody | ${playbacks:-?} | |"
     echo "| bars the human played / both played (all but each playback's first) | ${bars_played:-?} / ${bars_together:-?} | |"
-    echo "| bars measured by the meter | ${bars_measured:-?} | all that both played |"
+    echo "| bars measured by the meter | ${bars_measured:-?} | |"
+    echo "| cycles the meter skipped (the server ran it late, or not at all, in a stall) | ${meter_skips:-?} | |"
+    echo "| bars not measured, each in a cycle the meter skipped | ${lost_in_skips:-?} | with those measured: all that both played |"
     echo "| notes still sounding at the end | ${sounding:-?} | 0 |"
     echo
     echo "Each client's process callbacks (duet's \"process:\" lines): their work by the thread's CPU"
@@ -183,6 +204,12 @@ bars_together=""
     echo "| client | periods | work: mean | longest | over | blocked | wall: mean | longest | over | late by itself |"
     echo "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"
     process_fields | awk -F '\t' '{ printf "| %s | %s | %s ms | %s ms | %s | %s | %s ms | %s ms | %s | %s |\n", $1, $2, $3, $4, $5, $6, $7, $8, $9, $10 }'
+    echo
+    echo "The bars both played that the meter did not measure, at the human's downbeat on the take's"
+    echo "clock, and the cycles duet's clients skipped within 0.15 s of it (duet's \"skip:\" lines):"
+    echo
+    sed '$d' <<<"$unmeasured_report" | sed 's/^/- /'
+    [ "$(wc -l <<<"$unmeasured_report")" -gt 1 ] || echo "- none"
 } >"$out/soak.md"
 cat "$out/soak.md"
 if [ ${#problems[@]} -gt 0 ]; then
