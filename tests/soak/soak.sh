@@ -160,6 +160,9 @@ jq -r '(.accompanist_bars | map(select(.strokes >= 1 and .chord != null) | .numb
 unmeasured_report=$(awk -v listener="Duet Meter" -v rate="$(jq -r .sample_rate "$take_json")" \
     -f "$(dirname "$0")/unheard_bars.awk" "$out/unmeasured.txt" "$out/duet.log")
 lost_in_skips=$(tail -1 <<<"$unmeasured_report")
+unmeasured=$(grep -c '^bar ' "$out/unmeasured.txt" || true)
+[ $((unmeasured - lost_in_skips)) -eq 0 ] ||
+    problems+=("$((unmeasured - lost_in_skips)) bars both played went unmeasured outside the meter's skipped cycles")
 meter_skips=$(sed -nE 's/^skipped: Duet Meter: ([0-9]+) times.*/\1/p' "$out/duet.log")
 [ -n "$bars_measured" ] && [ -n "$bars_together" ] &&
     awk -v m="$bars_measured" -v l="$lost_in_skips" -v p="$bars_together" \
@@ -194,7 +197,8 @@ meter_skips=$(sed -nE 's/^skipped: Duet Meter: ([0-9]+) times.*/\1/p' "$out/duet
     echo "| bars the human played / both played (all but each playback's first) | ${bars_played:-?} / ${bars_together:-?} | |"
     echo "| bars measured by the meter | ${bars_measured:-?} | |"
     echo "| cycles the meter skipped (the server ran it late, or not at all, in a stall) | ${meter_skips:-?} | |"
-    echo "| bars not measured, each in a cycle the meter skipped | ${lost_in_skips:-?} | with those measured: all that both played |"
+    echo "| bars both played (a chord struck, the human's downbeat recorded) the meter did not measure | $unmeasured | |"
+    echo "| of those, in a cycle the meter skipped | ${lost_in_skips:-?} | all of them; with those measured, all that both played |"
     echo "| notes still sounding at the end | ${sounding:-?} | 0 |"
     echo
     echo "Each client's process callbacks (duet's \"process:\" lines): their work by the thread's CPU"
