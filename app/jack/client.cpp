@@ -12,6 +12,18 @@
 namespace duet::jack {
 namespace {
 
+/// The latest records of a ring the process thread writes (record n at n % N), oldest first:
+/// at most N of the `count` written.
+template <typename Record, std::size_t N, typename Read>
+auto latest(const std::array<Record, N>& ring, std::uint64_t count, Read read) {
+    std::vector<decltype(read(ring[0]))> out;
+    const std::uint64_t kept = std::min<std::uint64_t>(count, N);
+    out.reserve(kept);
+    for (std::uint64_t i = count - kept; i < count; ++i)
+        out.push_back(read(ring[i % N]));
+    return out;
+}
+
 std::string server_label(const std::string& server) {
     return server.empty() ? std::string("the default JACK server") : "JACK server '" + server + "'";
 }
@@ -191,25 +203,18 @@ ProcessTiming Client::process_timing() const {
     timing.work = work_.read(timing.calls);
     timing.blocked = blocked_.load(std::memory_order_relaxed);
     timing.late_by_itself = late_by_itself_.load(std::memory_order_acquire);
-    const std::uint64_t kept = std::min<std::uint64_t>(timing.late_by_itself, kLateKept);
-    timing.latest_late.reserve(kept);
-    for (std::uint64_t i = timing.late_by_itself - kept; i < timing.late_by_itself; ++i) {
-        const LateRecord& r = late_log_[i % kLateKept];
-        timing.latest_late.push_back(
-            {static_cast<double>(r.began_ns.load(std::memory_order_relaxed)) * 1e-9,
-             static_cast<double>(r.work_ns.load(std::memory_order_relaxed)) * 1e-9,
-             static_cast<double>(r.wall_ns.load(std::memory_order_relaxed)) * 1e-9});
-    }
+    timing.latest_late = latest(late_log_, timing.late_by_itself, [](const LateRecord& r) {
+        return LateCallback{static_cast<double>(r.began_ns.load(std::memory_order_relaxed)) * 1e-9,
+                            static_cast<double>(r.work_ns.load(std::memory_order_relaxed)) * 1e-9,
+                            static_cast<double>(r.wall_ns.load(std::memory_order_relaxed)) * 1e-9};
+    });
     timing.skips = skips_.load(std::memory_order_acquire);
     timing.frames_skipped = frames_skipped_.load(std::memory_order_relaxed);
-    const std::uint64_t skips_kept = std::min<std::uint64_t>(timing.skips, kSkipsKept);
-    timing.latest_skips.reserve(skips_kept);
-    for (std::uint64_t i = timing.skips - skips_kept; i < timing.skips; ++i) {
-        const SkipRecord& r = skip_log_[i % kSkipsKept];
-        timing.latest_skips.push_back(
-            {r.from.load(std::memory_order_relaxed), r.frames.load(std::memory_order_relaxed),
-             static_cast<double>(r.noticed_ns.load(std::memory_order_relaxed)) * 1e-9});
-    }
+    timing.latest_skips = latest(skip_log_, timing.skips, [](const SkipRecord& r) {
+        return SkippedCycles{
+            r.from.load(std::memory_order_relaxed), r.frames.load(std::memory_order_relaxed),
+            static_cast<double>(r.noticed_ns.load(std::memory_order_relaxed)) * 1e-9};
+    });
     return timing;
 }
 
