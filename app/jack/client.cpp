@@ -176,8 +176,9 @@ int Client::on_process(jack_nframes_t frames, void* self) noexcept {
 
 void Client::note_skip(jack_nframes_t start, jack_nframes_t frames,
                        std::chrono::steady_clock::time_point began) noexcept {
-    // Frame times wrap at 2^32: the distance is taken modulo it. A callback that begins before
-    // the last one's end (the server's estimate stepped back) is no skip.
+    // Frame times wrap at 2^32: the distance is taken modulo it, and a distance of 2^31 or more
+    // (a period beginning before the last one ended, which JACK's exact frame times never give)
+    // is no skip.
     const jack_nframes_t ahead = start - next_frame_;
     const bool skipped = ran_ && ahead != 0 && ahead < (jack_nframes_t{1} << 31);
     if (skipped) {

@@ -19,8 +19,8 @@
 #     the first of each playback, which has no chord (the accompanist's chord for a bar comes
 #     from the bar before it, and a playback comes in after a bar's rest). Each bar it did not
 #     measure is set beside the cycles duet's clients skipped there (duet's "skip:" lines): MIDI
-#     that reached the meter only in a cycle the server did not run it in never came to it, so
-#     such a bar was lost by the machine, and the goal counts the others.
+#     that reached the robot or the meter only in a cycle the server did not run it in never
+#     came to it, so such a bar was lost by the machine, and the goal counts the others.
 # Exits 1 when a goal is missed, 2 on a usage error.
 #
 # usage: soak.sh DUET_EXECUTABLE MINUTES OUT_DIR [STALL_PROBE]
@@ -91,7 +91,7 @@ if [ -n "$probe_pid" ]; then
     wait "$probe_pid" 2>/dev/null || true
     probe_pid=""
 fi
-grep -v '^skip: ' "$out/duet.log" >&2
+grep -v '^skip: ' "$out/duet.log" >&2 || true
 [ "$status" -eq 0 ] || { echo "soak: duet exited with status $status" >&2; exit 1; }
 
 # The figures.
@@ -148,8 +148,10 @@ bars_together=""
 [ -n "$bars_played" ] && [ -n "$playbacks" ] && bars_together=$((bars_played - playbacks))
 # Each bar both played that the meter did not measure (a chord struck for it, the human's downbeat
 # recorded), at the human's downbeat on the take's clock, beside the cycles duet's clients skipped
-# there; those in a cycle the meter skipped were lost by the machine.
+# there; those in a cycle skipped by a client on the partner's way to the meter (the robot, which
+# the cues reach, or the meter itself) were lost by the machine.
 take_json="$out/take/take.json"
+listeners="Duet Robot,Duet Meter"
 jq -r '(.accompanist_bars | map(select(.strokes >= 1 and .chord != null) | .number)) as $struck
     | (.analysis.per_bar | map({key: (.number | tostring), value: .human_beat}) | from_entries)
         as $human
@@ -157,17 +159,21 @@ jq -r '(.accompanist_bars | map(select(.strokes >= 1 and .chord != null) | .numb
     | select(any($struck[]; . == $n) and $human[$n | tostring] != null)
     | "bar \($n) at \($human[$n | tostring])"' "$take_json" >"$out/unmeasured.txt" ||
     problems+=("cannot read the take $take_json")
-unmeasured_report=$(awk -v listener="Duet Meter" -v rate="$(jq -r .sample_rate "$take_json")" \
-    -f "$(dirname "$0")/unheard_bars.awk" "$out/unmeasured.txt" "$out/duet.log")
+rate=$(jq -r .sample_rate "$take_json" 2>/dev/null || true)
+[[ "$rate" =~ ^[1-9][0-9]*([.][0-9]+)?$ ]] || { problems+=("the take names no sample rate"); rate=48000; }
+unmeasured_report=$(awk -v listeners="$listeners" -v rate="$rate" \
+    -f "$(dirname "$0")/unheard_bars.awk" "$out/unmeasured.txt" "$out/duet.log") ||
+    problems+=("cannot set the bars not measured beside the skipped cycles")
 lost_in_skips=$(tail -1 <<<"$unmeasured_report")
+[[ "$lost_in_skips" =~ ^[0-9]+$ ]] || lost_in_skips=0
 unmeasured=$(grep -c '^bar ' "$out/unmeasured.txt" || true)
 [ $((unmeasured - lost_in_skips)) -eq 0 ] ||
-    problems+=("$((unmeasured - lost_in_skips)) bars both played went unmeasured outside the meter's skipped cycles")
-meter_skips=$(sed -nE 's/^skipped: Duet Meter: ([0-9]+) times.*/\1/p' "$out/duet.log")
+    problems+=("$((unmeasured - lost_in_skips)) bars both played went unmeasured outside the cycles the robot and the meter skipped")
+skips_of() { sed -nE "s/^skipped: $1: ([0-9]+) times.*/\\1/p" "$out/duet.log"; }
 [ -n "$bars_measured" ] && [ -n "$bars_together" ] &&
     awk -v m="$bars_measured" -v l="$lost_in_skips" -v p="$bars_together" \
         'BEGIN { exit !(m + l >= p) }' ||
-    problems+=("the meter measured ${bars_measured:-?} of the ${bars_together:-?} bars both played, and the machine's skipped cycles explain ${lost_in_skips:-?} of the others")
+    problems+=("the meter measured ${bars_measured:-?} of the ${bars_together:-?} bars both played, and the cycles skipped explain ${lost_in_skips:-?} of the others")
 
 {
     echo "# Soak: $minutes minutes"
@@ -196,9 +202,9 @@ meter_skips=$(sed -nE 's/^skipped: Duet Meter: ([0-9]+) times.*/\1/p' "$out/duet
     echo "| playbacks of the melody | ${playbacks:-?} | |"
     echo "| bars the human played / both played (all but each playback's first) | ${bars_played:-?} / ${bars_together:-?} | |"
     echo "| bars measured by the meter | ${bars_measured:-?} | |"
-    echo "| cycles the meter skipped (the server ran it late, or not at all, in a stall) | ${meter_skips:-?} | |"
+    echo "| cycles the robot and the meter skipped (the server ran them late, or not at all, in a stall) | $(skips_of 'Duet Robot' || true), $(skips_of 'Duet Meter' || true) | |"
     echo "| bars both played (a chord struck, the human's downbeat recorded) the meter did not measure | $unmeasured | |"
-    echo "| of those, in a cycle the meter skipped | ${lost_in_skips:-?} | all of them; with those measured, all that both played |"
+    echo "| of those, in a cycle the robot or the meter skipped | ${lost_in_skips:-?} | all of them; with those measured, all that both played |"
     echo "| notes still sounding at the end | ${sounding:-?} | 0 |"
     echo
     echo "Each client's process callbacks (duet's \"process:\" lines): their work by the thread's CPU"
@@ -210,7 +216,7 @@ meter_skips=$(sed -nE 's/^skipped: Duet Meter: ([0-9]+) times.*/\1/p' "$out/duet
     process_fields | awk -F '\t' '{ printf "| %s | %s | %s ms | %s ms | %s | %s | %s ms | %s ms | %s | %s |\n", $1, $2, $3, $4, $5, $6, $7, $8, $9, $10 }'
     echo
     echo "The bars both played that the meter did not measure, at the human's downbeat on the take's"
-    echo "clock, and the cycles duet's clients skipped within 0.15 s of it (duet's \"skip:\" lines):"
+    echo "clock, and the cycles duet's clients skipped within 0.08 s of it (duet's \"skip:\" lines):"
     echo
     sed '$d' <<<"$unmeasured_report" | sed 's/^/- /'
     [ "$(wc -l <<<"$unmeasured_report")" -gt 1 ] || echo "- none"
