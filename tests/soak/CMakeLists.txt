@@ -9,7 +9,8 @@ if(DUET_BUILD_TESTS)
     # late callbacks, the accompanist's lies in a 10 ms stall and the meter's ends inside a 3 ms
     # one; the player's meets none, the robot's ends 14 ms before one.
     add_test(NAME soak.late_in_stalls
-             COMMAND awk -f "${CMAKE_CURRENT_SOURCE_DIR}/late_in_stalls.awk"
+             COMMAND awk -f "${CMAKE_CURRENT_SOURCE_DIR}/duet_log.awk"
+                     -f "${CMAKE_CURRENT_SOURCE_DIR}/late_in_stalls.awk"
                      "${CMAKE_CURRENT_SOURCE_DIR}/fixtures/stalls.log"
                      "${CMAKE_CURRENT_SOURCE_DIR}/fixtures/duet.log")
     set_tests_properties(soak.late_in_stalls PROPERTIES PASS_REGULAR_EXPRESSION "^2\n$" LABELS soak)
@@ -21,6 +22,7 @@ if(DUET_BUILD_TESTS)
     # it cannot be judged and counts as lost: three bars.
     add_test(NAME soak.unheard_bars
              COMMAND awk -v "listeners=Duet Meter,Duet Robot"
+                     -f "${CMAKE_CURRENT_SOURCE_DIR}/duet_log.awk"
                      -f "${CMAKE_CURRENT_SOURCE_DIR}/unheard_bars.awk"
                      "${CMAKE_CURRENT_SOURCE_DIR}/fixtures/unmeasured_bars.txt"
                      "${CMAKE_CURRENT_SOURCE_DIR}/fixtures/duet.log")

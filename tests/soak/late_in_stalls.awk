@@ -1,11 +1,11 @@
 # Counts the late callbacks of duet's report that a stall of the machine overlapped.
-#   awk -f late_in_stalls.awk STALLS_LOG DUET_LOG
+#   awk -f duet_log.awk -f late_in_stalls.awk STALLS_LOG DUET_LOG
 # STALLS_LOG: duet_stall_probe's "stall: cpu N at T s, L ms late" lines (T the intended wake-up,
 # L how late it came: the CPU was the machine's from T to T + L). DUET_LOG: duet's "late: NAME:
 # at B s, work X ms, wall Y ms" lines (B when the callback began, Y how long it took). A callback
 # is in a stall when one overlaps [B, B + Y], a millisecond either side (the probe wakes every
 # millisecond). Prints the count.
-FNR == NR {
+FILENAME == ARGV[1] {
     if ($1 == "stall:") {
         start[++n] = $5
         end[n] = $5 + $7 / 1000
@@ -13,10 +13,7 @@ FNR == NR {
     next
 }
 /^late: / {
-    line = $0
-    sub(/^late: /, "", line)
-    split(line, part, ": at ")
-    split(part[2], f, " ")
+    report_entry("late: ", ": at ", f)
     began = f[1]
     wall = f[7] / 1000
     for (i = 1; i <= n; ++i)

@@ -131,7 +131,8 @@ stalls_seen=""
 in_stalls=""
 if [ -n "$probe" ] && grep -q '^probe: cpu' "$out/stalls.log"; then
     stalls_seen=$(grep -c '^stall:' "$out/stalls.log" || true)
-    in_stalls=$(awk -f "$(dirname "$0")/late_in_stalls.awk" "$out/stalls.log" "$out/duet.log")
+    in_stalls=$(awk -f "$(dirname "$0")/duet_log.awk" -f "$(dirname "$0")/late_in_stalls.awk" \
+        "$out/stalls.log" "$out/duet.log")
 fi
 late_kept=$(grep -c '^late: ' "$out/duet.log" || true)
 # The goal's count: every late callback, less those a stall of the machine overlapped.
@@ -162,7 +163,8 @@ jq -r '(.accompanist_bars | map(select(.strokes >= 1 and .chord != null) | .numb
 rate=$(jq -r .sample_rate "$take_json" 2>/dev/null || true)
 [[ "$rate" =~ ^[1-9][0-9]*([.][0-9]+)?$ ]] || { problems+=("the take names no sample rate"); rate=48000; }
 unmeasured_report=$(awk -v listeners="$listeners" -v rate="$rate" \
-    -f "$(dirname "$0")/unheard_bars.awk" "$out/unmeasured.txt" "$out/duet.log") ||
+    -f "$(dirname "$0")/duet_log.awk" -f "$(dirname "$0")/unheard_bars.awk" \
+    "$out/unmeasured.txt" "$out/duet.log") ||
     problems+=("cannot set the bars not measured beside the skipped cycles")
 lost_in_skips=$(tail -1 <<<"$unmeasured_report")
 [[ "$lost_in_skips" =~ ^[0-9]+$ ]] || lost_in_skips=0

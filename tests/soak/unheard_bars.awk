@@ -1,5 +1,5 @@
 # Sets each bar the meter did not measure beside the cycles duet's clients skipped there.
-#   awk -v listeners=CLIENT[,CLIENT...] -f unheard_bars.awk BARS DUET_LOG
+#   awk -v listeners=CLIENT[,CLIENT...] -f duet_log.awk -f unheard_bars.awk BARS DUET_LOG
 # BARS: "bar N at T" lines, one per bar both played that the meter did not measure, T the
 # human's downbeat on the take's clock (s), about where the partner's stroke was due. DUET_LOG:
 # duet's "skip: NAME: at F s of the take, K frames, noticed at S s" lines (F the first frame not
@@ -26,24 +26,17 @@ FILENAME == ARGV[1] {
     next
 }
 /^skipped: / {
-    line = $0
-    sub(/^skipped: /, "", line)
-    split(line, part, ": ")
-    split(part[2], f, " ")
-    total[part[1]] = f[1]
+    total[report_entry("skipped: ", ": ", f)] = f[1]
     next
 }
 /^skip: / {
-    line = $0
-    sub(/^skip: /, "", line)
-    split(line, part, ": at ")
-    split(part[2], f, " ")
-    name[++skips] = part[1]
+    client = report_entry("skip: ", ": at ", f)
+    name[++skips] = client
     from[skips] = f[1]
     to[skips] = f[1] + f[6] / rate
-    ++kept[part[1]]
-    if (!(part[1] in oldest) || f[1] < oldest[part[1]])
-        oldest[part[1]] = f[1]
+    ++kept[client]
+    if (!(client in oldest) || f[1] < oldest[client])
+        oldest[client] = f[1]
 }
 END {
     # Before this time a listener's skips are not all kept.
