@@ -153,6 +153,7 @@ bars_together=""
 # the cues reach, or the meter itself) were lost by the machine.
 take_json="$out/take/take.json"
 listeners="Duet Robot,Duet Meter"
+window=0.08 # s either side of a bar's downbeat where a listener's skip explains it
 jq -r '(.accompanist_bars | map(select(.strokes >= 1 and .chord != null) | .number)) as $struck
     | (.analysis.per_bar | map({key: (.number | tostring), value: .human_beat}) | from_entries)
         as $human
@@ -162,7 +163,7 @@ jq -r '(.accompanist_bars | map(select(.strokes >= 1 and .chord != null) | .numb
     problems+=("cannot read the take $take_json")
 rate=$(jq -r .sample_rate "$take_json" 2>/dev/null || true)
 [[ "$rate" =~ ^[1-9][0-9]*([.][0-9]+)?$ ]] || { problems+=("the take names no sample rate"); rate=48000; }
-unmeasured_report=$(awk -v listeners="$listeners" -v rate="$rate" \
+unmeasured_report=$(awk -v listeners="$listeners" -v rate="$rate" -v window="$window" \
     -f "$(dirname "$0")/duet_log.awk" -f "$(dirname "$0")/unheard_bars.awk" \
     "$out/unmeasured.txt" "$out/duet.log") ||
     problems+=("cannot set the bars not measured beside the skipped cycles")
@@ -204,7 +205,12 @@ skips_of() { sed -nE "s/^skipped: $1: ([0-9]+) times.*/\\1/p" "$out/duet.log"; }
     echo "| playbacks of the melody | ${playbacks:-?} | |"
     echo "| bars the human played / both played (all but each playback's first) | ${bars_played:-?} / ${bars_together:-?} | |"
     echo "| bars measured by the meter | ${bars_measured:-?} | |"
-    echo "| cycles the robot and the meter skipped (the server ran them late, or not at all, in a stall) | $(skips_of 'Duet Robot' || true), $(skips_of 'Duet Meter' || true) | |"
+    skipped_by=""
+    IFS=, read -ra listener_names <<<"$listeners"
+    for listener in "${listener_names[@]}"; do
+        skipped_by+="${skipped_by:+, }$listener $(skips_of "$listener" || true)"
+    done
+    echo "| cycles the robot and the meter skipped (the server ran them late, or not at all, in a stall) | $skipped_by | |"
     echo "| bars both played (a chord struck, the human's downbeat recorded) the meter did not measure | $unmeasured | |"
     echo "| of those, in a cycle the robot or the meter skipped | ${lost_in_skips:-?} | all of them; with those measured, all that both played |"
     echo "| notes still sounding at the end | ${sounding:-?} | 0 |"
@@ -218,7 +224,7 @@ skips_of() { sed -nE "s/^skipped: $1: ([0-9]+) times.*/\\1/p" "$out/duet.log"; }
     process_fields | awk -F '\t' '{ printf "| %s | %s | %s ms | %s ms | %s | %s | %s ms | %s ms | %s | %s |\n", $1, $2, $3, $4, $5, $6, $7, $8, $9, $10 }'
     echo
     echo "The bars both played that the meter did not measure, at the human's downbeat on the take's"
-    echo "clock, and the cycles duet's clients skipped within 0.08 s of it (duet's \"skip:\" lines):"
+    echo "clock, and the cycles duet's clients skipped within $window s of it (duet's \"skip:\" lines):"
     echo
     sed '$d' <<<"$unmeasured_report" | sed 's/^/- /'
     [ "$(wc -l <<<"$unmeasured_report")" -gt 1 ] || echo "- none"
